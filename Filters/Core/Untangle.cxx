@@ -16,6 +16,8 @@
 #include <limits>
 #include <string>
 #include <thread>
+#include <cstdio>
+#include <cstdlib>
 
 namespace ht
 {
@@ -131,6 +133,14 @@ public:
   double triangleEpsilon = 0; // > 0: the eps of the triangle terms, whatever the schedule's
 
   void resetRegion() { inRegion_.clear(); }
+
+  // Fixes (or frees again) the in-plane coordinates of boundary vertices.
+  void holdBoundary(const std::vector<unsigned char>& masks, bool hold)
+  {
+    for (Eigen::Index i = 0; i < n_; ++i)
+      for (int k = 0; k < 3; ++k)
+        fixed_[size_t(3 * i + k)] = (hold && masks[size_t(i)]) || ((masks[size_t(i)] >> (2 * k)) & 3u);
+  }
 
   // --- what the energy may contain -------------------------------------------------
 
@@ -485,13 +495,14 @@ public:
   // --- L-BFGS ----------------------------------------------------------------------
 
   // L-BFGS, preconditioned by the block diagonal, with an Armijo backtracking line
-  // search; returns the iterations run.
-  int minimize(Eigen::VectorXd& x, double eps, double stepBound)
+  // search; returns the iterations run, and E_eps before and after in energies.
+  int minimize(Eigen::VectorXd& x, double eps, double stepBound, double energies[2])
   {
     std::deque<Eigen::VectorXd> S, Y;
     std::deque<double> rho;
     Eigen::VectorXd g, gNext, xNext;
     double f = energy(x, eps, &g);
+    energies[0] = f;
     updatePreconditioner(eps);
     int iteration = 0;
     for (; iteration < options_.maxInnerIterations; ++iteration)
@@ -559,6 +570,7 @@ public:
       }
     }
     setVariables(x);
+    energies[1] = f;
     return iteration;
   }
 
@@ -772,7 +784,9 @@ Status untangleParameterization(const TetMesh& source, const std::vector<unsigne
         return Status::failure("vertex " + std::to_string(i) + " lies on both " +
           patchName(2 * axis) + " and " + patchName(2 * axis + 1));
   if (options.maxOuterIterations < 0 || options.maxInnerIterations < 1 || options.history < 1 ||
-    !(options.lambda >= 0) || !(options.initialEpsilon > 0) || !(options.minEpsilon > 0) ||
+    !(options.minimumSigma > 0 && options.minimumSigma < 1) ||
+    !(options.lambda >= 0) || !(options.initialEpsilon > 0) || !(options.initialChi > 0) ||
+    !(options.minEpsilon > 0) ||
     !(options.boundaryWeight >= 0))
     return Status::failure("invalid untangle options");
 
@@ -875,7 +889,12 @@ Status untangleParameterization(const TetMesh& source, const std::vector<unsigne
     u.resetRegion();
     u.growRegion(seeds, rings);
     Eigen::VectorXd x = u.variables();
+    // The first eps makes chi at the worst element initialChi (the update rule below
+    // with sigma = 0), and is at least initialEpsilon.
+    const double D0 = u.minDeterminant();
     double eps = options.initialEpsilon;
+    if (D0 < options.initialChi)
+      eps = std::max(eps, 2.0 * std::sqrt(options.initialChi * (options.initialChi - D0)));
     auto tangled = u.tangles(true);
     int best = tangled.total(), stalled = 0, polished = 0;
     Points stageBest = u.positions;
@@ -888,18 +907,21 @@ Status untangleParameterization(const TetMesh& source, const std::vector<unsigne
       }
       if (tangled.total() == 0 && polished >= options.polishIterations)
         break;
-      const double energyBefore = u.energy(x, eps, nullptr);
-      report.innerIterations += u.minimize(x, eps, stepBound);
-      const double energyAfter = u.energy(x, eps, nullptr);
+      double energies[2];
+      report.innerIterations += u.minimize(x, eps, stepBound, energies);
+      const double energyBefore = energies[0], energyAfter = energies[1];
       ++report.outerIterations;
       // The paper's update: chi at the worst element shrinks by at least a tenth.
       const double D = u.minDeterminant();
-      const double sigma = std::max(1.0 - energyAfter / energyBefore, 0.1);
+      const double sigma = std::max(1.0 - energyAfter / energyBefore, options.minimumSigma);
       const double mu = (1.0 - sigma) * chi(D, eps).value;
       eps = D < mu ? 2.0 * std::sqrt(mu * (mu - D)) : options.minEpsilon;
 
       const bool wasUntangled = tangled.total() == 0;
       tangled = u.tangles(true);
+      if (std::getenv("HT_UNTANGLE_DEBUG"))
+        std::fprintf(stderr, "outer %d: E %.6g -> %.6g, D %.3g, eps %.3g, tangled %d+%d+%d\n",
+          outer, energyBefore, energyAfter, D, eps, tangled.invertedTets, tangled.flatTets, tangled.foldedTriangles);
       if (wasUntangled)
       {
         if (tangled.total() > 0)
@@ -951,6 +973,8 @@ Status untangleParameterization(const TetMesh& source, const std::vector<unsigne
   std::vector<int> tetSeeds;
   const auto afterBoundary = u.tangles(false, &tetSeeds);
   u.triangleEpsilon = afterBoundary.foldedTriangles == 0 ? options.minEpsilon : 0.0;
+  if (options.holdBoundaryInVolume && afterBoundary.foldedTriangles == 0)
+    u.holdBoundary(masks, true);
   report.finalEpsilon = afterBoundary.total() > 0
     ? schedule(tetSeeds, options.maxOuterIterations) : options.minEpsilon;
   if (cancelled)
@@ -1028,10 +1052,29 @@ Status untangleWithRefinement(TetMesh& mesh, std::vector<unsigned char>& masks,
   {
     if (report.untangled && report.foldedBoundaryAfter == 0)
       break;
-    const std::vector<int> stuck =
+    std::vector<int> stuck =
       tangledTets(mesh, masks, parameter, boundaryTriangles, patchOfTriangle);
-    if (stuck.empty())
-      break;
+    if (stuck.empty() || int(stuck.size()) > options.maxRefinedTets)
+      break; // refinement is for a few stuck places, not for a map the schedule failed on
+    if (options.refinementRings > 0)
+    {
+      // The tets sharing a vertex with a stuck one, refinementRings times.
+      std::vector<std::vector<int>> tetsOf(size_t(mesh.points.rows()));
+      for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+        for (int k = 0; k < 4; ++k)
+          tetsOf[size_t(mesh.tets(t, k))].push_back(int(t));
+      for (int ring = 0; ring < options.refinementRings; ++ring)
+      {
+        std::vector<int> grown = stuck;
+        for (int t : stuck)
+          for (int k = 0; k < 4; ++k)
+            grown.insert(grown.end(), tetsOf[size_t(mesh.tets(t, k))].begin(),
+              tetsOf[size_t(mesh.tets(t, k))].end());
+        std::sort(grown.begin(), grown.end());
+        grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
+        stuck.swap(grown);
+      }
+    }
     int added = 0;
     ok = refineTets(mesh, masks, boundaryTriangles, patchOfTriangle, stuck, &parameter,
       vertexIds, &added);
@@ -1041,6 +1084,9 @@ Status untangleWithRefinement(TetMesh& mesh, std::vector<unsigned char>& masks,
     ok = untangleParameterization(mesh, masks, scales, parameter, next, again, progress);
     if (!ok)
       return ok;
+    if (std::getenv("HT_UNTANGLE_DEBUG") || std::getenv("HT_UNTANGLE_ROUNDS"))
+      std::fprintf(stderr, "round %d: refined %zu tets (+%d vertices): inverted %d -> %d, folded %d -> %d, %.2f s\n",
+        round, stuck.size(), added, next.invertedBefore, next.invertedAfter, next.foldedBoundaryBefore, next.foldedBoundaryAfter, next.seconds);
     ++report.refinements;
     report.refinedTets += int(stuck.size());
     report.addedVertices += added;

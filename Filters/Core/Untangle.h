@@ -51,17 +51,22 @@ namespace ht
 {
 struct UntangleOptions
 {
-  int maxOuterIterations = 200; // eps updates
-  int maxInnerIterations = 100; // L-BFGS iterations per eps
+  int maxOuterIterations = 300; // eps updates per stage
+  int maxInnerIterations = 10;  // L-BFGS iterations per eps
   int history = 8;              // L-BFGS correction pairs
   double lambda = 1.0;          // weight of the volume term
-  double initialEpsilon = 1.0;  // the first eps
+  double initialEpsilon = 1.0;  // the least first eps
+  double initialChi = 0.1;      // chi at the worst element for the first eps
+  double minimumSigma = 0.1;    // least relative decrease of chi at the worst element per eps
   double boundaryWeight = 1.0;  // weight of the boundary triangle terms; 0: tets only
+  bool holdBoundaryInVolume = false; // stage 2 keeps an unfolded boundary where it is
   double minEpsilon = 1e-10;
-  int regionRings = 3;          // -1: optimize every vertex
+  int regionRings = -1;         // rings around the tangles optimized; -1: every vertex
   int stallIterations = 5;      // outer iterations without progress before growing
   int maxStalledIterations = 20; // outer iterations without progress before giving up
-  double refinementEpsilon = 0.1; // the first eps after a refinement (untangleWithRefinement)
+  double refinementEpsilon = 0.1; // the least first eps after a refinement (untangleWithRefinement)
+  int refinementRings = 1;      // refine the stuck tets and the tets this many vertex rings around
+  int maxRefinedTets = 200;     // no refinement when more tets than this are stuck
   int polishIterations = 0;     // outer iterations after the map is untangled
   int threads = 0;              // energy/gradient threads; 0: hardware concurrency
 };
