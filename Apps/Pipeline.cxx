@@ -187,6 +187,14 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("mips_mean_before_repair", field(f, "MeanMIPSBeforeRepair"));
   json.value("mips_max_before_repair", field(f, "MaxMIPSBeforeRepair"));
   json.value("min_jacobian_before_repair", field(f, "MinJacobianBeforeRepair"));
+  json.value("repair_applied", field(f, "RepairApplied") != 0);
+  json.value("bijective", field(f, "Bijective") != 0);
+  json.value("outside_cuboid_before_repair", (long long)field(f, "OutsideBeforeRepair"));
+  json.value("outside_cuboid", (long long)field(f, "OutsideCuboid"));
+  json.value("folded_boundary_before_repair", (long long)field(f, "FoldedBoundaryBeforeRepair"));
+  json.value("folded_boundary_after_repair", (long long)field(f, "FoldedBoundaryAfterRepair"));
+  json.value("borders_repaired", (long long)field(f, "BordersRepaired"));
+  json.value("repair_iterations", (long long)field(f, "RepairIterations"));
   json.value("flat_tetrahedra", (long long)field(f, "FlatTetrahedra"));
   json.value("flat_by_construction", (long long)field(f, "FlatByConstruction"));
   json.value("flat_elements_before_split", (long long)field(f, "FlatElementsBefore"));

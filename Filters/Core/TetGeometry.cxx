@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace ht
 {
@@ -61,17 +62,43 @@ Points tetGradients(const TetMesh& mesh, const TetGeometry& geometry,
 
 Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> tetEdges(const Tets& tets)
 {
-  std::vector<std::pair<int, int>> edges;
-  edges.reserve(size_t(tets.rows()) * 6);
+  // Buckets by the smaller vertex (a counting sort), each bucket sorted and deduplicated:
+  // linear in the tets but for the small per-vertex sorts, several times faster than
+  // sorting all 6 #T pairs at once.
+  int vertexCount = 0;
+  for (Eigen::Index t = 0; t < tets.rows(); ++t)
+    for (int k = 0; k < 4; ++k)
+      vertexCount = std::max(vertexCount, tets(t, k) + 1);
+  std::vector<int> start(size_t(vertexCount) + 1, 0);
   for (Eigen::Index t = 0; t < tets.rows(); ++t)
     for (int a = 0; a < 4; ++a)
       for (int b = a + 1; b < 4; ++b)
-        edges.push_back(std::minmax(tets(t, a), tets(t, b)));
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> result(Eigen::Index(edges.size()), 2);
-  for (size_t e = 0; e < edges.size(); ++e)
-    result.row(Eigen::Index(e)) << edges[e].first, edges[e].second;
+        ++start[size_t(std::min(tets(t, a), tets(t, b))) + 1];
+  for (int v = 0; v < vertexCount; ++v)
+    start[size_t(v) + 1] += start[size_t(v)];
+  std::vector<int> other(size_t(start.back()));
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (Eigen::Index t = 0; t < tets.rows(); ++t)
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b)
+      {
+        const auto [low, high] = std::minmax(tets(t, a), tets(t, b));
+        other[size_t(fill[size_t(low)]++)] = high;
+      }
+  size_t count = 0;
+  std::vector<int> unique(size_t(vertexCount) + 1, 0); // bucket ends after deduplication
+  for (int v = 0; v < vertexCount; ++v)
+  {
+    auto first = other.begin() + start[size_t(v)], last = other.begin() + start[size_t(v) + 1];
+    std::sort(first, last);
+    unique[size_t(v)] = int(std::unique(first, last) - first);
+    count += size_t(unique[size_t(v)]);
+  }
+  Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> result(Eigen::Index(count), 2);
+  Eigen::Index row = 0;
+  for (int v = 0; v < vertexCount; ++v)
+    for (int k = 0; k < unique[size_t(v)]; ++k, ++row)
+      result.row(row) << v, other[size_t(start[size_t(v)] + k)];
   return result;
 }
 }

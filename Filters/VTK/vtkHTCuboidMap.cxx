@@ -1,7 +1,7 @@
 #include "vtkHTCuboidMap.h"
 
 #include "CuboidMap.h"
-#include "Untangle.h"
+#include "Bijectivity.h"
 #include "vtkHTCoreAdapter.h"
 
 #include "vtkCellData.h"
@@ -69,10 +69,13 @@ int vtkHTCuboidMap::RequestData(
     return 0;
   }
   const ht::MapQuality before = map.quality;
-  ht::UntangleReport repair;
-  if (this->EnforceBijectivity && (before.inverted > 0 || before.flatImage > 0))
+  ht::BijectivityReport repair;
+  const bool repaired =
+    this->EnforceBijectivity && (before.inverted > 0 || before.flatImage > before.flatByConstruction ||
+                                  ht::countOutsideCuboid(map.parameter, map.scales) > 0);
+  if (repaired)
   {
-    ok = ht::untangleParameterization(mesh, masks, map.scales, map.parameter, repair, {},
+    ok = ht::repairBijectivity(mesh, masks, map.scales, map.parameter, repair, {},
       vtkHTCoreAdapter::progressOf(this, 0.6, 0.95));
     if (!ok)
     {
@@ -86,9 +89,10 @@ int vtkHTCuboidMap::RequestData(
       map.range[size_t(k)] = { coordinate[k]->minCoeff(), coordinate[k]->maxCoeff() };
     }
     map.quality = ht::measureMapQuality(mesh, map.parameter, &masks, &map.orientation, &map.jacobian);
-    if (map.quality.inverted > 0)
+    if (!repair.bijective)
       vtkWarningMacro(<< "The bijectivity repair left " << map.quality.inverted << " of "
-                      << map.quality.tets << " tetrahedra inverted (" << before.inverted << " before).");
+                      << map.quality.tets << " tetrahedra inverted (" << before.inverted
+                      << " before) and " << repair.outsideAfter << " vertices outside the cuboid.");
   }
 
   output->ShallowCopy(input);
@@ -142,8 +146,18 @@ int vtkHTCuboidMap::RequestData(
   vtkHTCoreAdapter::setField(fields, "MeanMIPSBeforeRepair", before.meanMips);
   vtkHTCoreAdapter::setField(fields, "MaxMIPSBeforeRepair", before.maxMips);
   vtkHTCoreAdapter::setField(fields, "MinJacobianBeforeRepair", before.minJacobian);
+  vtkHTCoreAdapter::setField(fields, "RepairApplied", double(repaired));
   vtkHTCoreAdapter::setField(fields, "RepairSeconds", repair.seconds);
-  vtkHTCoreAdapter::setField(fields, "RepairIterations", double(repair.outerIterations));
+  vtkHTCoreAdapter::setField(fields, "RepairIterations", double(repair.interior.outerIterations));
+  vtkHTCoreAdapter::setField(fields, "OutsideBeforeRepair", double(repaired ? repair.outsideBefore
+                                                                             : ht::countOutsideCuboid(map.parameter, map.scales)));
+  vtkHTCoreAdapter::setField(fields, "OutsideCuboid", double(ht::countOutsideCuboid(map.parameter, map.scales)));
+  vtkHTCoreAdapter::setField(fields, "FoldedBoundaryBeforeRepair", double(repair.boundary.foldedBefore));
+  vtkHTCoreAdapter::setField(fields, "FoldedBoundaryAfterRepair", double(repair.boundary.foldedAfter));
+  vtkHTCoreAdapter::setField(fields, "BordersRepaired", double(repair.boundary.bordersRepaired));
+  vtkHTCoreAdapter::setField(fields, "Bijective", double(map.quality.inverted == 0 &&
+                                       map.quality.flatImage == map.quality.flatByConstruction &&
+                                       ht::countOutsideCuboid(map.parameter, map.scales) == 0));
   vtkHTCoreAdapter::setField(fields, "ScaleSeconds", map.scaleSeconds);
   vtkHTCoreAdapter::setField(fields, "IntegrateSeconds", map.integrateSeconds);
   const char* names[3] = { "u", "v", "w" };
