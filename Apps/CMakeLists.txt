@@ -3,6 +3,7 @@ add_library(HarmonicTransferApp STATIC
   CommandLine.cxx
   JsonWriter.cxx
   Pipeline.cxx
+  ProgressLine.cxx
   SurfaceIO.cxx)
 target_include_directories(HarmonicTransferApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(HarmonicTransferApp PUBLIC

@@ -1,6 +1,7 @@
 #include "Pipeline.h"
 
 #include "JsonWriter.h"
+#include "ProgressLine.h"
 #include "vtkHTBoundaryPartition.h"
 #include "vtkHTCuboidMap.h"
 #include "vtkHTHarmonicForms.h"
@@ -85,6 +86,8 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
   if (!mesh)
   {
     messages.watch(tetrahedralize);
+    if (options.progress)
+      options.progress->watch(tetrahedralize, "tetrahedralize");
     tetrahedralize->SetInputData(surface);
     tetrahedralize->SetTargetVertices(int(options.targetVertices));
     tetrahedralize->SetMaxVolume(options.maxVolume);
@@ -113,6 +116,8 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
   }
   vtkNew<vtkHTBoundaryPartition> partition;
   messages.watch(partition);
+  if (options.progress)
+    options.progress->watch(partition, "partition");
   partition->SetInputData(0, mesh);
   partition->SetFrame(options.frame);
   partition->SetSplitFlatElements(options.splitFlatElements);
@@ -129,6 +134,8 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
 
   vtkNew<vtkHTHarmonicForms> forms;
   messages.watch(forms);
+  if (options.progress)
+    options.progress->watch(forms, "harmonic forms");
   forms->SetInputConnection(partition->GetOutputPort(0));
   start = std::chrono::steady_clock::now();
   forms->Update();
@@ -138,6 +145,8 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
 
   vtkNew<vtkHTCuboidMap> cuboid;
   messages.watch(cuboid);
+  if (options.progress)
+    options.progress->watch(cuboid, "cuboid map");
   cuboid->SetInputConnection(forms->GetOutputPort());
   cuboid->SetEnforceBijectivity(options.enforceBijectivity);
   start = std::chrono::steady_clock::now();

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+class ProgressLine;
 class vtkPolyData;
 class vtkUnstructuredGrid;
 
@@ -24,6 +25,7 @@ struct ParameterizeOptions
   bool splitFlatElements = true;        // split tets flat by construction before solving
   int frame = 0;                        // vtkHTBoundaryPartition::Frames
   vtkSmartPointer<vtkPolyData> labels;  // a surface with a PatchId cell array, or null
+  ProgressLine* progress = nullptr;     // the CLI's progress display, or null
 };
 
 struct ParameterizeResult

@@ -3,6 +3,7 @@
 #include "Bench.h"
 #include "CommandLine.h"
 #include "Pipeline.h"
+#include "ProgressLine.h"
 #include "SurfaceIO.h"
 
 #include "vtkCellData.h"
@@ -167,6 +168,8 @@ int parameterizeCommand(int argc, char** argv)
   if (!args.has("input") || !args.has("output"))
     return fail(std::string("parameterize needs --input and --output\n") + kUsage);
   ParameterizeOptions options;
+  ProgressLine progress;
+  options.progress = &progress;
   if (!args.integer("target-vertices", options.targetVertices, error) ||
     !args.number("max-volume", options.maxVolume, error) ||
     !args.number("radius-edge", options.radiusEdgeRatio, error) ||
@@ -297,6 +300,8 @@ int transferCommand(int argc, char** argv)
   long long frames = 11, iterations = 5;
   double weight = 1.0;
   ParameterizeOptions options;
+  ProgressLine progress;
+  options.progress = &progress;
   if (!args.integer("frames", frames, error) || !args.integer("arap-iterations", iterations, error) ||
     !args.number("arap-weight", weight, error) ||
     !args.integer("target-vertices", options.targetVertices, error))
@@ -326,6 +331,7 @@ int transferCommand(int argc, char** argv)
   Messages messages;
   vtkNew<vtkHTStructureTransfer> transfer;
   messages.watch(transfer);
+  progress.watch(transfer, "transfer");
   transfer->SetInputData(0, source);
   transfer->SetInputData(1, target);
   transfer->SetInputData(2, structure);
@@ -351,6 +357,8 @@ int transferCommand(int argc, char** argv)
   for (long long frame = 0; frame < frames; ++frame)
   {
     const double t = double(frame) / double(frames - 1);
+    progress.show("morph frames", double(frame) / double(frames),
+      std::to_string(frame + 1) + " of " + std::to_string(frames));
     morph->UpdateTimeStep(t);
     if (!messages.errors.empty())
       return fail("morph: " + messages.errors.front());
@@ -364,6 +372,7 @@ int transferCommand(int argc, char** argv)
     pvd << "    <DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << solidFile << "\"/>\n"
         << "    <DataSet timestep=\"" << t << "\" part=\"1\" file=\"" << structureFile << "\"/>\n";
   }
+  progress.show("morph frames", 1.0, std::to_string(frames) + " of " + std::to_string(frames));
   pvd << "  </Collection>\n</VTKFile>\n";
   {
     std::ofstream file(out.stage("morph.pvd"));

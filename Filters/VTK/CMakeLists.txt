@@ -6,10 +6,11 @@ set(classes
   vtkHTStructureTransfer
   vtkHTMorph
   vtkHTHexMesh
-  vtkHTFieldTransfer)
+  vtkHTFieldTransfer
+  vtkHTCheckerboard)
 
 vtk_module_add_module(HarmonicTransfer::Filters
   CLASSES ${classes}
-  SOURCES vtkHTCoreAdapter.cxx vtkHTCuboidCorrespondence.cxx
-  PRIVATE_HEADERS vtkHTCoreAdapter.h vtkHTCuboidCorrespondence.h)
+  SOURCES vtkHTCoreAdapter.cxx vtkHTCuboidCorrespondence.cxx vtkHTParallel.cxx
+  PRIVATE_HEADERS vtkHTCoreAdapter.h vtkHTCuboidCorrespondence.h vtkHTParallel.h)
 vtk_module_link(HarmonicTransfer::Filters PRIVATE HarmonicTransfer::Core)

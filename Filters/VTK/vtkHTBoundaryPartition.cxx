@@ -5,6 +5,7 @@
 #include "CubeLayout.h"
 #include "FlatElements.h"
 #include "vtkHTCoreAdapter.h"
+#include "vtkHTParallel.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -131,10 +132,14 @@ ht::Status userLabels(vtkUnstructuredGrid* mesh, vtkPolyData* labelled, const ch
 int vtkHTBoundaryPartition::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
-  vtkPolyData* labelled = vtkPolyData::GetData(inputVector[1]);
+  const vtkSmartPointer<vtkUnstructuredGrid> input =
+    vtkHTParallel::gatherOnRoot(vtkUnstructuredGrid::GetData(inputVector[0]));
+  const vtkSmartPointer<vtkPolyData> labelled =
+    vtkHTParallel::gatherOnRoot(vtkPolyData::GetData(inputVector[1]));
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkPolyData* surfaceOutput = vtkPolyData::GetData(outputVector, 1);
+  if (!vtkHTParallel::isRoot())
+    return 1;
   if (!input || input->GetNumberOfCells() == 0)
   {
     vtkWarningMacro("Empty input mesh: nothing to partition.");
@@ -155,7 +160,11 @@ int vtkHTBoundaryPartition::RequestData(
                   << " faces are shared by more than two tets.");
     return 0;
   }
-  this->UpdateProgress(0.2);
+  if (!vtkHTCoreAdapter::reportStage(this, 0.2, "partition"))
+  {
+    vtkErrorMacro("Cancelled before the partition; the output is empty.");
+    return 0;
+  }
 
   std::vector<int> labels;
   ht::CubeLayoutReport layout;
@@ -183,7 +192,11 @@ int vtkHTBoundaryPartition::RequestData(
     vtkErrorMacro(<< "The boundary partition is not a valid cube layout: " << layout.failedRule);
     return 0;
   }
-  this->UpdateProgress(0.8);
+  if (!vtkHTCoreAdapter::reportStage(this, 0.6, "flat elements"))
+  {
+    vtkErrorMacro("Cancelled before splitting the flat elements; the output is empty.");
+    return 0;
+  }
 
   std::vector<unsigned char> masks = ht::patchVertexMasks(boundary.surface, labels);
   ht::Triangles triangles = boundary.surface.triangles;
@@ -251,6 +264,7 @@ int vtkHTBoundaryPartition::RequestData(
   surfaceOutput->GetCellData()->AddArray(patchId);
   surfaceOutput->GetCellData()->SetActiveScalars("PatchId");
   surfaceOutput->GetPointData()->PassData(output->GetPointData());
+  this->UpdateProgress(1.0);
   return 1;
 }
 

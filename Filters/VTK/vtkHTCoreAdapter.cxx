@@ -196,12 +196,33 @@ double getField(vtkFieldData* fields, const char* name, double fallback)
   return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0) : fallback;
 }
 
+namespace
+{
+// True when the algorithm is asked to stop. The request is consumed: VTK's executive no
+// longer clears AbortExecute before a run, so without this the next update would stop too.
+// CheckAbort() has set AbortOutput, so the executive still marks this run's outputs aborted.
+bool consumeAbort(vtkAlgorithm* algorithm)
+{
+  if (!algorithm->CheckAbort())
+    return false;
+  algorithm->AbortExecute = 0; // not SetAbortExecute: that would mark the filter modified
+  return true;
+}
+}
+
 ht::ProgressCallback progressOf(vtkAlgorithm* algorithm, double first, double last)
 {
   return [algorithm, first, last](double fraction, const char* stage) {
     algorithm->SetProgressText(stage);
     algorithm->UpdateProgress(first + (last - first) * fraction);
-    return !algorithm->GetAbortExecute();
+    return !consumeAbort(algorithm);
   };
+}
+
+bool reportStage(vtkAlgorithm* algorithm, double fraction, const char* stage)
+{
+  algorithm->SetProgressText(stage);
+  algorithm->UpdateProgress(fraction);
+  return !consumeAbort(algorithm);
 }
 }

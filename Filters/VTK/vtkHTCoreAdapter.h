@@ -43,8 +43,14 @@ void setField(vtkFieldData* fields, const char* name, const std::string& value);
 double getField(vtkFieldData* fields, const char* name, double fallback);
 
 // A progress callback reporting through algorithm->UpdateProgress between first and
-// last, and honouring algorithm->GetAbortExecute().
+// last, and honouring abort requests (algorithm->CheckAbort(): its AbortExecute flag, set
+// by ParaView's cancel, or an aborted upstream filter). A core function given it returns
+// the failure "cancelled" when asked to stop.
 ht::ProgressCallback progressOf(vtkAlgorithm* algorithm, double first = 0.0, double last = 1.0);
+
+// Reports that the stage named `stage` starts at `fraction` of the filter's run; false when
+// the filter is asked to stop (the filter then reports the cancellation and returns 0).
+bool reportStage(vtkAlgorithm* algorithm, double fraction, const char* stage);
 }
 
 #endif

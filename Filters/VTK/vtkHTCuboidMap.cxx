@@ -3,6 +3,7 @@
 #include "CuboidMap.h"
 #include "Untangle.h"
 #include "vtkHTCoreAdapter.h"
+#include "vtkHTParallel.h"
 
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
@@ -43,9 +44,12 @@ bool readForms(vtkUnstructuredGrid* input, ht::HarmonicForms& forms, std::vector
 int vtkHTCuboidMap::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  const vtkSmartPointer<vtkUnstructuredGrid> input =
+    vtkHTParallel::gatherOnRoot(vtkUnstructuredGrid::GetData(inputVector[0]));
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkUnstructuredGrid* parameterOutput = vtkUnstructuredGrid::GetData(outputVector, 1);
+  if (!vtkHTParallel::isRoot())
+    return 1;
   if (!input || input->GetNumberOfCells() == 0)
   {
     vtkWarningMacro("Empty input mesh: nothing to integrate.");
@@ -62,7 +66,8 @@ int vtkHTCuboidMap::RequestData(
   options.baseVertex = int(this->BaseVertex);
   ht::CuboidMap map;
   if (ok)
-    ok = ht::integrateToCuboid(mesh, masks, forms, options, map, vtkHTCoreAdapter::progressOf(this));
+    ok = ht::integrateToCuboid(mesh, masks, forms, options, map,
+      vtkHTCoreAdapter::progressOf(this, 0.0, this->EnforceBijectivity ? 0.3 : 0.9));
   if (!ok)
   {
     vtkErrorMacro(<< "Cuboid map: " << ok.message);
@@ -73,7 +78,7 @@ int vtkHTCuboidMap::RequestData(
   if (this->EnforceBijectivity && (before.inverted > 0 || before.flatImage > 0))
   {
     ok = ht::untangleParameterization(mesh, masks, map.scales, map.parameter, repair, {},
-      vtkHTCoreAdapter::progressOf(this, 0.6, 0.95));
+      vtkHTCoreAdapter::progressOf(this, 0.3, 0.9));
     if (!ok)
     {
       vtkErrorMacro(<< "Cuboid map, bijectivity repair: " << ok.message);
@@ -91,6 +96,11 @@ int vtkHTCuboidMap::RequestData(
                       << map.quality.tets << " tetrahedra inverted (" << before.inverted << " before).");
   }
 
+  if (!vtkHTCoreAdapter::reportStage(this, 0.9, "output arrays"))
+  {
+    vtkErrorMacro("Cancelled after the integration; the output is empty.");
+    return 0;
+  }
   output->ShallowCopy(input);
   const vtkIdType n = output->GetNumberOfPoints();
   vtkHTCoreAdapter::addPointArray(output, "u", map.u.data(), n);
@@ -163,6 +173,7 @@ int vtkHTCuboidMap::RequestData(
   for (vtkIdType i = 0; i < n; ++i)
     parameterPoints->SetPoint(i, &map.parameter(i, 0));
   parameterOutput->SetPoints(parameterPoints);
+  this->UpdateProgress(1.0);
   return 1;
 }
 

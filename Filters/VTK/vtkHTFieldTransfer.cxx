@@ -2,6 +2,7 @@
 
 #include "vtkHTCoreAdapter.h"
 #include "vtkHTCuboidCorrespondence.h"
+#include "vtkHTParallel.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -52,9 +53,14 @@ void copyableArrays(Data* data, Data* selection)
 int vtkHTFieldTransfer::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* source = vtkUnstructuredGrid::GetData(inputVector[0]);
-  vtkUnstructuredGrid* target = vtkUnstructuredGrid::GetData(inputVector[1]);
+  const vtkSmartPointer<vtkUnstructuredGrid> source =
+    vtkHTParallel::gatherOnRoot(vtkUnstructuredGrid::GetData(inputVector[0]));
+  const vtkSmartPointer<vtkUnstructuredGrid> target =
+    vtkHTParallel::gatherOnRoot(vtkUnstructuredGrid::GetData(inputVector[1]));
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  if (!vtkHTParallel::isRoot())
+    return 1;
+  vtkHTCoreAdapter::reportStage(this, 0.0, "locators");
   // Locate the target's parameters in the source's parameter mesh: the correspondence
   // built "from" the target "to" the source.
   vtkHTCuboidCorrespondence map;
@@ -62,6 +68,11 @@ int vtkHTFieldTransfer::RequestData(
   if (!ok)
   {
     vtkErrorMacro(<< "Field transfer: " << ok.message);
+    return 0;
+  }
+  if (!vtkHTCoreAdapter::reportStage(this, 0.2, "locate the points"))
+  {
+    vtkErrorMacro("Cancelled before locating the points; the output is empty.");
     return 0;
   }
   output->ShallowCopy(target);
@@ -77,7 +88,12 @@ int vtkHTFieldTransfer::RequestData(
   status->SetNumberOfTuples(np);
   const vtkIdType outside =
     map.LocateParameters(parameters.data(), np, cells.data(), weights.data(), status->GetPointer(0));
-  this->UpdateProgress(0.5);
+  if (!vtkHTCoreAdapter::reportStage(this, 0.5, "interpolate point data"))
+  {
+    output->Initialize();
+    vtkErrorMacro("Cancelled before interpolating; the output is empty.");
+    return 0;
+  }
 
   vtkNew<vtkPointData> sourcePoints;
   copyableArrays(source->GetPointData(), sourcePoints.Get());
@@ -100,6 +116,7 @@ int vtkHTFieldTransfer::RequestData(
   outPoints->AddArray(status);
 
   // Cell data: the source cell containing each target tet's centroid parameters.
+  vtkHTCoreAdapter::reportStage(this, 0.7, "cell data");
   vtkNew<vtkCellData> sourceCells;
   copyableArrays(source->GetCellData(), sourceCells.Get());
   if (sourceCells->GetNumberOfArrays() > 0)
@@ -130,6 +147,7 @@ int vtkHTFieldTransfer::RequestData(
     vtkWarningMacro(<< outside << " of " << np
                     << " target points were not inside the source's parameter mesh "
                        "(FieldTransferStatus = 1): the closest source cell was used.");
+  this->UpdateProgress(1.0);
   return 1;
 }
 

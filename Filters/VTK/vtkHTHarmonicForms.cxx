@@ -3,6 +3,7 @@
 #include "HarmonicForms.h"
 #include "TetGeometry.h"
 #include "vtkHTCoreAdapter.h"
+#include "vtkHTParallel.h"
 
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -24,8 +25,11 @@ std::vector<unsigned char> patchMasks(vtkUnstructuredGrid* mesh)
 int vtkHTHarmonicForms::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  const vtkSmartPointer<vtkUnstructuredGrid> input =
+    vtkHTParallel::gatherOnRoot(vtkUnstructuredGrid::GetData(inputVector[0]));
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  if (!vtkHTParallel::isRoot())
+    return 1;
   if (!input || input->GetNumberOfCells() == 0)
   {
     vtkWarningMacro("Empty input mesh: no forms to solve.");
@@ -44,6 +48,7 @@ int vtkHTHarmonicForms::RequestData(
     vtkErrorMacro(<< "Harmonic forms: " << ok.message);
     return 0;
   }
+  vtkHTCoreAdapter::reportStage(this, 0.9, "per-tet forms");
 
   output->ShallowCopy(input);
   const vtkIdType n = output->GetNumberOfPoints();

@@ -2,6 +2,7 @@
 
 #include "vtkHTCoreAdapter.h"
 #include "vtkHTCuboidCorrespondence.h"
+#include "vtkHTParallel.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -37,13 +38,17 @@ int vtkHTHexMesh::RequestInformation(vtkInformation*, vtkInformationVector**, vt
 
 int vtkHTHexMesh::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  const vtkSmartPointer<vtkUnstructuredGrid> input =
+    vtkHTParallel::gatherOnRoot(vtkUnstructuredGrid::GetData(inputVector[0]));
   vtkStructuredGrid* output = vtkStructuredGrid::GetData(outputVector);
+  if (!vtkHTParallel::isRoot())
+    return 1;
   if (!input || input->GetNumberOfCells() == 0)
   {
     vtkWarningMacro("Empty input: no hexahedral mesh.");
     return 1;
   }
+  vtkHTCoreAdapter::reportStage(this, 0.0, "locators");
   vtkHTCuboidCorrespondence map;
   const ht::Status ok = map.Build(input, input);
   if (!ok)
@@ -65,10 +70,18 @@ int vtkHTHexMesh::RequestData(vtkInformation*, vtkInformationVector** inputVecto
         uvw[size_t(3 * id + 1)] = double(j) / (n[1] - 1);
         uvw[size_t(3 * id + 2)] = double(k) / (n[2] - 1);
       }
-  this->UpdateProgress(0.1);
+  if (!vtkHTCoreAdapter::reportStage(this, 0.1, "locate the grid points"))
+  {
+    vtkErrorMacro("Cancelled before locating the grid points; the output is empty.");
+    return 0;
+  }
   vtkIdType outside = 0;
   map.MapParameters(uvw.data(), count, mapped.data(), nullptr, &outside);
-  this->UpdateProgress(0.7);
+  if (!vtkHTCoreAdapter::reportStage(this, 0.7, "scaled Jacobian"))
+  {
+    vtkErrorMacro("Cancelled before measuring the hexahedra; the output is empty.");
+    return 0;
+  }
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -109,6 +122,7 @@ int vtkHTHexMesh::RequestData(vtkInformation*, vtkInformationVector** inputVecto
   vtkHTCoreAdapter::setField(output->GetFieldData(), "PointsNotLocated", double(outside));
   if (inverted > 0)
     vtkWarningMacro(<< inverted << " hexahedra are inverted (scaled Jacobian <= 0).");
+  this->UpdateProgress(1.0);
   return 1;
 }
 

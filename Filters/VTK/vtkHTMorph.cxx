@@ -3,6 +3,7 @@
 #include "BoundarySurface.h"
 #include "vtkHTCoreAdapter.h"
 #include "vtkHTCuboidCorrespondence.h"
+#include "vtkHTParallel.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -82,12 +83,17 @@ int vtkHTMorph::RequestInformation(vtkInformation*, vtkInformationVector**, vtkI
 int vtkHTMorph::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* source = vtkUnstructuredGrid::GetData(inputVector[0]);
-  vtkUnstructuredGrid* target = vtkUnstructuredGrid::GetData(inputVector[1]);
-  vtkPolyData* structure = vtkPolyData::GetData(inputVector[2]);
+  const vtkSmartPointer<vtkUnstructuredGrid> source =
+    vtkHTParallel::gatherOnRoot(vtkUnstructuredGrid::GetData(inputVector[0]));
+  const vtkSmartPointer<vtkUnstructuredGrid> target =
+    vtkHTParallel::gatherOnRoot(vtkUnstructuredGrid::GetData(inputVector[1]));
+  const vtkSmartPointer<vtkPolyData> structure =
+    vtkHTParallel::gatherOnRoot(vtkPolyData::GetData(inputVector[2]));
   vtkUnstructuredGrid* solid = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkPolyData* boundary = vtkPolyData::GetData(outputVector, 1);
   vtkPolyData* structureOut = vtkPolyData::GetData(outputVector, 2);
+  if (!vtkHTParallel::isRoot())
+    return 1;
   if (!source || !target || source->GetNumberOfCells() == 0 || target->GetNumberOfCells() == 0)
   {
     vtkWarningMacro("The morph needs a parameterized source and target.");
@@ -98,6 +104,7 @@ int vtkHTMorph::RequestData(
   if (cache.sourceTime != source->GetMTime() || cache.targetTime != target->GetMTime() ||
     cache.start.rows() != source->GetNumberOfPoints())
   {
+    vtkHTCoreAdapter::reportStage(this, 0.0, "locators");
     vtkHTCuboidCorrespondence map;
     const ht::Status ok = map.Build(source, target);
     vtkDataArray* uvw = source->GetPointData()->GetArray("UVW");
@@ -112,6 +119,11 @@ int vtkHTMorph::RequestData(
     ht::Points parameters(n, 3);
     for (vtkIdType i = 0; i < n; ++i)
       uvw->GetTuple(i, &parameters(i, 0));
+    if (!vtkHTCoreAdapter::reportStage(this, 0.3, "map the vertices"))
+    {
+      vtkErrorMacro("Cancelled before mapping the vertices; the output is empty.");
+      return 0;
+    }
     cache.start = mesh.points;
     cache.end.resize(n, 3);
     map.MapParameters(parameters.data(), n, cache.end.data(), nullptr, &cache.outsideTarget);
@@ -137,6 +149,7 @@ int vtkHTMorph::RequestData(
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
     t = std::clamp(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()), 0.0, 1.0);
 
+  vtkHTCoreAdapter::reportStage(this, 0.9, "blend");
   const ht::Points blended = (1.0 - t) * cache.start + t * cache.end;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -180,6 +193,7 @@ int vtkHTMorph::RequestData(
     vtkDataObject::GetData(outputVector, port)
       ->GetInformation()
       ->Set(vtkDataObject::DATA_TIME_STEP(), t);
+  this->UpdateProgress(1.0);
   return 1;
 }
 

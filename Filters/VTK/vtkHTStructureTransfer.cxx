@@ -3,6 +3,7 @@
 #include "Arap.h"
 #include "vtkHTCoreAdapter.h"
 #include "vtkHTCuboidCorrespondence.h"
+#include "vtkHTParallel.h"
 
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkDoubleArray.h"
@@ -17,6 +18,7 @@
 #include "vtkSignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <chrono>
 
 vtkStandardNewMacro(vtkHTStructureTransfer);
@@ -67,8 +69,8 @@ double seconds(std::chrono::steady_clock::time_point start)
 
 }
 
-bool vtkHTStructureTransfer::TransferSurface(
-  vtkPolyData* input, vtkPolyData* output, const vtkHTCuboidCorrespondence& map)
+bool vtkHTStructureTransfer::TransferSurface(vtkPolyData* input, vtkPolyData* output,
+  const vtkHTCuboidCorrespondence& map, double first, double last)
 {
   output->ShallowCopy(input);
   const vtkIdType n = input->GetNumberOfPoints();
@@ -83,6 +85,11 @@ bool vtkHTStructureTransfer::TransferSurface(
     return false;
   }
 
+  if (!vtkHTCoreAdapter::reportStage(this, first, "direct transfer"))
+  {
+    vtkErrorMacro("Cancelled before the direct transfer; the output is empty.");
+    return false;
+  }
   auto start = std::chrono::steady_clock::now();
   ht::Points uvw(n, 3), direct(n, 3);
   vtkNew<vtkSignedCharArray> status;
@@ -100,7 +107,12 @@ bool vtkHTStructureTransfer::TransferSurface(
     vtkWarningMacro(<< counts[vtkHTCuboidCorrespondence::OutsideTargetParameter] << " of " << n
                     << " structure vertices could not be located in the target's parameter mesh "
                        "(TransferStatus = 2); the closest cell was used.");
-  this->UpdateProgress(0.3);
+  const double arapStart = first + 0.2 * (last - first);
+  if (!vtkHTCoreAdapter::reportStage(this, arapStart, "ARAP refinement"))
+  {
+    vtkErrorMacro("Cancelled after the direct transfer; the output is empty.");
+    return false;
+  }
 
   // ARAP refinement of the direct transfer.
   start = std::chrono::steady_clock::now();
@@ -124,7 +136,7 @@ bool vtkHTStructureTransfer::TransferSurface(
     precomputeSeconds = seconds(start);
     ht::ArapResult arap;
     if (ok)
-      ok = ht::arapSolve(pre, direct, rest, arap, vtkHTCoreAdapter::progressOf(this, 0.3, 1.0));
+      ok = ht::arapSolve(pre, direct, rest, arap, vtkHTCoreAdapter::progressOf(this, arapStart, last));
     if (!ok)
     {
       vtkErrorMacro(<< "ARAP refinement: " << ok.message);
@@ -175,15 +187,21 @@ bool vtkHTStructureTransfer::TransferSurface(
 int vtkHTStructureTransfer::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* source = vtkUnstructuredGrid::GetData(inputVector[0]);
-  vtkUnstructuredGrid* target = vtkUnstructuredGrid::GetData(inputVector[1]);
-  vtkDataObject* structure = vtkDataObject::GetData(inputVector[2]);
+  const vtkSmartPointer<vtkUnstructuredGrid> source =
+    vtkHTParallel::gatherOnRoot(vtkUnstructuredGrid::GetData(inputVector[0]));
+  const vtkSmartPointer<vtkUnstructuredGrid> target =
+    vtkHTParallel::gatherOnRoot(vtkUnstructuredGrid::GetData(inputVector[1]));
+  const vtkSmartPointer<vtkDataObject> structure =
+    vtkHTParallel::gatherOnRoot(vtkDataObject::GetData(inputVector[2]));
   vtkDataObject* output = vtkDataObject::GetData(outputVector);
+  if (!vtkHTParallel::isRoot())
+    return 1;
   if (!structure)
   {
     vtkWarningMacro("No structure to transfer.");
     return 1;
   }
+  vtkHTCoreAdapter::reportStage(this, 0.0, "locators");
   vtkHTCuboidCorrespondence map;
   const ht::Status ok = map.Build(source, target);
   if (!ok)
@@ -192,7 +210,12 @@ int vtkHTStructureTransfer::RequestData(
     return 0;
   }
   if (auto* surface = vtkPolyData::SafeDownCast(structure))
-    return this->TransferSurface(surface, vtkPolyData::SafeDownCast(output), map) ? 1 : 0;
+  {
+    if (!this->TransferSurface(surface, vtkPolyData::SafeDownCast(output), map, 0.1, 1.0))
+      return 0;
+    this->UpdateProgress(1.0);
+    return 1;
+  }
 
   auto* blocks = vtkMultiBlockDataSet::SafeDownCast(structure);
   auto* outBlocks = vtkMultiBlockDataSet::SafeDownCast(output);
@@ -204,7 +227,10 @@ int vtkHTStructureTransfer::RequestData(
   outBlocks->CopyStructure(blocks);
   auto it = vtk::TakeSmartPointer(blocks->NewTreeIterator());
   double outsideSource = 0, outsideTarget = 0, vertices = 0;
+  int leaves = 0, leaf = 0;
   for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    ++leaves;
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem(), ++leaf)
   {
     auto* surface = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
     if (!surface)
@@ -213,7 +239,8 @@ int vtkHTStructureTransfer::RequestData(
       return 0;
     }
     vtkNew<vtkPolyData> moved;
-    if (!this->TransferSurface(surface, moved, map))
+    const double share = 0.9 / std::max(leaves, 1);
+    if (!this->TransferSurface(surface, moved, map, 0.1 + leaf * share, 0.1 + (leaf + 1) * share))
       return 0;
     vtkFieldData* f = moved->GetFieldData();
     outsideSource += vtkHTCoreAdapter::getField(f, "OutsideSource", 0);
@@ -224,6 +251,7 @@ int vtkHTStructureTransfer::RequestData(
   vtkHTCoreAdapter::setField(outBlocks->GetFieldData(), "StructureVertices", vertices);
   vtkHTCoreAdapter::setField(outBlocks->GetFieldData(), "OutsideSource", outsideSource);
   vtkHTCoreAdapter::setField(outBlocks->GetFieldData(), "OutsideTarget", outsideTarget);
+  this->UpdateProgress(1.0);
   return 1;
 }
 

@@ -66,7 +66,9 @@ protected:
 private:
   vtkHTStructureTransfer(const vtkHTStructureTransfer&) = delete;
   void operator=(const vtkHTStructureTransfer&) = delete;
-  bool TransferSurface(vtkPolyData* input, vtkPolyData* output, const vtkHTCuboidCorrespondence& map);
+  // Progress goes from first to last of the whole run.
+  bool TransferSurface(vtkPolyData* input, vtkPolyData* output, const vtkHTCuboidCorrespondence& map,
+    double first, double last);
 };
 
 #endif

@@ -4,6 +4,7 @@
 #include "SurfacePreparation.h"
 #include "Tetrahedralize.h"
 #include "vtkHTCoreAdapter.h"
+#include "vtkHTParallel.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -87,14 +88,18 @@ int vtkHTTetrahedralize::FillInputPortInformation(int, vtkInformation* info)
 int vtkHTTetrahedralize::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  const vtkSmartPointer<vtkPolyData> input =
+    vtkHTParallel::gatherOnRoot(vtkPolyData::GetData(inputVector[0]));
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  if (!vtkHTParallel::isRoot())
+    return 1;
   if (!input || input->GetNumberOfPoints() == 0)
   {
     vtkWarningMacro("Empty input surface: nothing to tetrahedralize.");
     return 1;
   }
   const auto start = std::chrono::steady_clock::now();
+  vtkHTCoreAdapter::reportStage(this, 0.0, "prepare surface");
   ht::SurfaceMesh surface;
   std::string warning;
   std::vector<vtkIdType> cellOfTriangle;
@@ -118,7 +123,13 @@ int vtkHTTetrahedralize::RequestData(
     vtkErrorMacro(<< "Cannot tetrahedralize: " << ok.message);
     return 0;
   }
-  this->UpdateProgress(0.05);
+  // TetGen takes no callback: the bar moves before and after it, and a cancel asked for
+  // during it takes effect when it returns.
+  if (!vtkHTCoreAdapter::reportStage(this, 0.1, "TetGen"))
+  {
+    vtkErrorMacro("Cancelled before TetGen; the output is empty.");
+    return 0;
+  }
 
   ht::TetrahedralizeOptions options;
   options.targetVertices = this->TargetVertices;
@@ -136,6 +147,11 @@ int vtkHTTetrahedralize::RequestData(
   }
   if (!result.note.empty())
     vtkWarningMacro(<< result.note);
+  if (!vtkHTCoreAdapter::reportStage(this, 0.9, "boundary and arrays"))
+  {
+    vtkErrorMacro("Cancelled after TetGen; the output is empty.");
+    return 0;
+  }
 
   vtkHTCoreAdapter::fromTetMesh(result.mesh.points, result.mesh.tets, output);
   vtkNew<vtkIdTypeArray> surfacePoint;
@@ -164,6 +180,7 @@ int vtkHTTetrahedralize::RequestData(
   vtkHTCoreAdapter::setField(fields, "VolumeBoundConstant", result.volumeBoundConstant);
   vtkHTCoreAdapter::setField(fields, "TetrahedralizeSeconds",
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  this->UpdateProgress(1.0);
   return 1;
 }
 

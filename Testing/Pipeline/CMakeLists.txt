@@ -13,6 +13,11 @@ target_compile_definitions(TestTransfer PRIVATE HT_SHARED_DATA_DIR="${HT_SHARED_
   HT_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
 gtest_discover_tests(TestTransfer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS transfer)
 
+add_executable(TestProgress TestProgress.cxx)
+target_link_libraries(TestProgress PRIVATE HarmonicTransfer::Filters GTest::gtest_main VTK::FiltersSources
+  VTK::FiltersGeneral VTK::CommonExecutionModel)
+gtest_discover_tests(TestProgress DISCOVERY_TIMEOUT 60 PROPERTIES LABELS progress)
+
 add_executable(TestBadInput TestBadInput.cxx)
 target_link_libraries(TestBadInput PRIVATE HarmonicTransferApp GTest::gtest_main VTK::FiltersSources
   VTK::CommonExecutionModel)
@@ -26,6 +31,11 @@ add_test(NAME cli.bench_smoke
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_bench_smoke.sh" $<TARGET_FILE:harmonic-transfer>
     "${CMAKE_SOURCE_DIR}/Data/blob.vtp")
 set_tests_properties(cli.bench_smoke PROPERTIES LABELS cli)
+
+add_test(NAME cli.progress_line
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_progress.sh" $<TARGET_FILE:harmonic-transfer>
+    "${CMAKE_SOURCE_DIR}/Data/blob.vtp")
+set_tests_properties(cli.progress_line PROPERTIES LABELS cli)
 
 add_test(NAME cli.bad_inputs
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_bad_inputs.sh" $<TARGET_FILE:harmonic-transfer>)
@@ -54,6 +64,22 @@ if (HT_PVPYTHON AND HT_XVFB_RUN)
     ENVIRONMENT "${ht_python_env}" LABELS python)
   # xvfb-run -a picks a free display racily: tests that start an X server run one at a time.
   set_tests_properties(python.plugin_pipeline python.morph_animation PROPERTIES RESOURCE_LOCK xserver)
+  add_test(NAME python.checkerboard_render
+    COMMAND bash "${CMAKE_SOURCE_DIR}/scripts/xvfb-run-retry.sh" "${HT_PVPYTHON}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/../Python/test_checkerboard_render.py")
+  add_test(NAME python.state_file
+    COMMAND bash "${CMAKE_SOURCE_DIR}/scripts/xvfb-run-retry.sh" "${HT_PVPYTHON}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/../Python/test_state_file.py")
+  set_tests_properties(python.checkerboard_render python.state_file PROPERTIES
+    ENVIRONMENT "${ht_python_env}" LABELS python RESOURCE_LOCK xserver)
+  find_program(HT_PVBATCH pvbatch)
+  find_program(HT_MPIEXEC mpiexec)
+  if (HT_PVBATCH AND HT_MPIEXEC)
+    add_test(NAME python.mpi_pvbatch
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../Python/run_parallel_test.sh" "$<TARGET_FILE:HarmonicTransfer>"
+        "${CMAKE_SOURCE_DIR}/Data" "${CMAKE_BINARY_DIR}/Testing/Temporary/parallel")
+    set_tests_properties(python.mpi_pvbatch PROPERTIES LABELS "python;mpi" TIMEOUT 400 RESOURCE_LOCK xserver)
+  endif ()
   find_program(HT_PARAVIEW paraview)
   if (HT_PARAVIEW)
     add_test(NAME gui.paraview_app
