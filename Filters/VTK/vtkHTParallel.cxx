@@ -18,6 +18,10 @@ namespace vtkHTParallel
 {
 namespace
 {
+// Relative to the bounding-box diagonal: far above float round-off (1e-7), far below any
+// edge of a mesh we can solve on.
+constexpr double kMergeTolerance = 1e-6;
+
 vtkMultiProcessController* controller()
 {
   vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
@@ -40,12 +44,15 @@ vtkSmartPointer<vtkDataObject> appendPolyData(const std::vector<vtkPolyData*>& p
   vtkNew<vtkAppendPolyData> append;
   for (vtkPolyData* piece : pieces)
     append->AddInputData(withoutGhosts(piece));
-  // Pieces of a distributed surface share the points on their cuts: merge them so the
-  // surface is closed again.
+  // Pieces of a distributed surface share the points on their cuts, computed by each rank
+  // on its own (a source's pieces differ there by round-off, in float coordinates): merge
+  // points closer than kMergeTolerance of the bounding-box diagonal so the surface is
+  // closed again.
   vtkNew<vtkCleanPolyData> clean;
   clean->SetInputConnection(append->GetOutputPort());
   clean->PointMergingOn();
-  clean->SetTolerance(0.0);
+  clean->ToleranceIsAbsoluteOff();
+  clean->SetTolerance(kMergeTolerance);
   clean->ConvertLinesToPointsOff();
   clean->ConvertPolysToLinesOff();
   clean->ConvertStripsToPolysOff();
@@ -57,7 +64,8 @@ vtkSmartPointer<vtkDataObject> appendGrids(const std::vector<vtkUnstructuredGrid
 {
   vtkNew<vtkAppendFilter> append;
   append->MergePointsOn();
-  append->SetTolerance(0.0);
+  append->ToleranceIsAbsoluteOff();
+  append->SetTolerance(kMergeTolerance);
   for (vtkUnstructuredGrid* piece : pieces)
     append->AddInputData(withoutGhosts(piece));
   append->Update();
