@@ -15,7 +15,7 @@ try:
     import paraview.simple as simple
 
     expected = ["HTTetrahedralize", "HTBoundaryPartition", "HTHarmonicForms", "HTCuboidMap",
-                "HTStructureTransfer", "HTMorph"]
+                "HTStructureTransfer", "HTMorph", "HTCheckerboard"]
     pxm = servermanager.ProxyManager()
     for name in expected:
         if not hasattr(simple, name):
