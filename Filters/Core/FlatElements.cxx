@@ -81,14 +81,16 @@ struct EdgeFinding
 // Unique tet edges and faces whose vertices share a mask bit, classified.
 void findForcedFolds(const std::vector<Tet>& tets, const std::vector<unsigned char>& masks,
   const BoundaryIndex& boundary, const std::vector<int>& labels,
-  std::vector<EdgeFinding>& edges, std::vector<Face>& faces, ForcedFoldCounts& counts)
+  std::vector<EdgeFinding>& edges, std::vector<Face>& faces, ForcedFoldCounts& counts,
+  bool interiorChords = false)
 {
   std::vector<Edge> candidates;
   std::vector<Face> faceCandidates;
   for (const Tet& t : tets)
   {
     for (const auto& e : edgeOf)
-      if (masks[size_t(t[size_t(e[0])])] & masks[size_t(t[size_t(e[1])])])
+      if ((masks[size_t(t[size_t(e[0])])] & masks[size_t(t[size_t(e[1])])]) ||
+        (interiorChords && masks[size_t(t[size_t(e[0])])] && masks[size_t(t[size_t(e[1])])]))
         candidates.push_back(sortedEdge(t[size_t(e[0])], t[size_t(e[1])]));
     for (const auto& f : faceOf)
       if (masks[size_t(t[size_t(f[0])])] & masks[size_t(t[size_t(f[1])])] &
@@ -112,7 +114,7 @@ void findForcedFolds(const std::vector<Tet>& tets, const std::vector<unsigned ch
     if (triangles.empty())
     {
       edges.push_back({ e, -1 });
-      ++counts.interiorEdges;
+      ++((masks[size_t(e[0])] & masks[size_t(e[1])]) ? counts.interiorEdges : counts.interiorChords);
     }
     else if (triangles.size() == 2 && labels[size_t(triangles[0])] == labels[size_t(triangles[1])] &&
       sharesTwoAxes(masks[size_t(e[0])] & masks[size_t(e[1])]))
@@ -407,7 +409,8 @@ Status splitPasses(Splitter& s, const FlatElementOptions& options, FlatElementRe
   report.before = countFlat(s.tets, s.masks);
   for (int pass = 0;; ++pass)
   {
-    findForcedFolds(s.tets, s.masks, BoundaryIndex(s.triangles), s.labels, edges, faces, folds);
+    findForcedFolds(s.tets, s.masks, BoundaryIndex(s.triangles), s.labels, edges, faces, folds,
+      options.splitInteriorChords);
     const FlatElementCounts flat = countFlat(s.tets, s.masks);
     if (pass == 0)
       report.foldsBefore = folds;
@@ -438,7 +441,11 @@ Status splitPasses(Splitter& s, const FlatElementOptions& options, FlatElementRe
         { a, b }, finding.chordPatch >= 0 ? (unsigned char)(1u << finding.chordPatch) : 0);
       s.splitTets(around, x, { a, b });
       s.splitTriangles(sides, x, { a, b });
-      ++(finding.chordPatch >= 0 ? report.borderChordSplits : report.interiorEdgeSplits);
+      if (finding.chordPatch >= 0)
+        ++report.borderChordSplits;
+      else
+        ++((s.masks[size_t(a)] & s.masks[size_t(b)]) ? report.interiorEdgeSplits
+                                                      : report.interiorChordSplits);
     }
 
     for (const Face& f : faces)

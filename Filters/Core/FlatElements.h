@@ -67,6 +67,9 @@ struct ForcedFoldCounts
   int interiorEdges = 0; // (c)
   int borderChords = 0;  // (d)
   int interiorFaces = 0; // (e)
+  // Interior edges joining two boundary vertices that share no patch (not forced folds;
+  // split when FlatElementOptions::splitInteriorChords is set, not in total()).
+  int interiorChords = 0;
   int total() const { return interiorEdges + borderChords + interiorFaces; }
 };
 
@@ -79,6 +82,11 @@ ForcedFoldCounts countForcedFolds(const Tets& tets, const std::vector<unsigned c
 struct FlatElementOptions
 {
   int maxPasses = 10; // detect-and-split passes
+  // Also split every interior edge joining two boundary vertices (an interior chord) at
+  // its midpoint, a new interior vertex. Afterwards every tet has a vertex inside the
+  // solid (but for tets whose six edges all lie on the boundary), so a repair that holds
+  // the boundary can move every tet (Bijectivity.h). Adds about 5% vertices (bunny: 356).
+  bool splitInteriorChords = true;
 };
 
 struct FlatElementReport
@@ -86,6 +94,7 @@ struct FlatElementReport
   FlatElementCounts before;      // (a), (b) in the input
   ForcedFoldCounts foldsBefore;  // (c), (d), (e) in the input
   int interiorEdgeSplits = 0;    // (c): edge 1 -> 2, every tet around it 1 -> 2
+  int interiorChordSplits = 0;   // interior chords (splitInteriorChords), split as (c)
   int borderChordSplits = 0;     // (d): the same, and its two boundary triangles 1 -> 2
   int interiorFaceSplits = 0;    // (e), or an interior (b) face: the two tets 2 -> 6
   int boundaryFaceSplits = 0;    // a boundary (b) face left: triangle 1 -> 3, tet 1 -> 3

@@ -238,6 +238,7 @@ int vtkHTBoundaryPartition::RequestData(
   vtkHTCoreAdapter::setField(fields, "FlatElementsBefore", double(flat.before.total()));
   vtkHTCoreAdapter::setField(fields, "ForcedFoldsBefore", double(flat.foldsBefore.total()));
   vtkHTCoreAdapter::setField(fields, "FlatSplitNewVertices", double(flat.newVertices));
+  vtkHTCoreAdapter::setField(fields, "InteriorChordSplits", double(flat.interiorChordSplits));
   vtkHTCoreAdapter::setField(fields, "FlatElementsRemaining", double(flat.remaining));
   vtkHTCoreAdapter::setField(fields, "LayoutCorners", double(layout.corners));
   vtkHTCoreAdapter::setField(fields, "LayoutBorderEdges", double(layout.borderEdges));
