@@ -1,5 +1,6 @@
 #include "Pipeline.h"
 
+#include "CubeLayout.h"
 #include "JsonWriter.h"
 #include "vtkHTBoundaryPartition.h"
 #include "vtkHTCuboidMap.h"
@@ -115,12 +116,20 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
   messages.watch(partition);
   partition->SetInputData(0, mesh);
   partition->SetFrame(options.frame);
+  partition->SetFrameRotation(const_cast<double*>(options.frameRotation));
   partition->SetSplitFlatElements(options.splitFlatElements);
+  if (options.labels && options.lockedLabels)
+  {
+    error = "partition: user labels and locked labels exclude each other";
+    return false;
+  }
   if (options.labels)
   {
     partition->SetMethod(vtkHTBoundaryPartition::UserLabels);
     partition->SetInputData(1, options.labels);
   }
+  else if (options.lockedLabels)
+    partition->SetInputData(1, options.lockedLabels);
   auto start = std::chrono::steady_clock::now();
   partition->Update();
   result.secondsPartition = seconds(start);
@@ -207,6 +216,33 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("closure_error", field(f, "ClosureError"));
   json.array("residuals", { field(f, "Residual_u"), field(f, "Residual_v"), field(f, "Residual_w") });
   json.value("layout_corners", (long long)field(f, "LayoutCorners"));
+  {
+    // The partition's figures, from the field data of its boundary output.
+    vtkFieldData* p = result.patches->GetFieldData();
+    json.beginObject("partition");
+    json.value("method", fieldText(p, "PartitionMethod"));
+    json.value("valid", field(p, "LayoutValid") == 1.0);
+    json.beginObject("rules");
+    for (int rule = 0; rule < ht::CubeLayoutRuleCount; ++rule)
+    {
+      const std::string name = ht::cubeLayoutRuleName(rule);
+      json.value(name, field(p, ("LayoutRule_" + name).c_str()) == 1.0);
+    }
+    json.endObject();
+    json.value("fidelity", field(p, "PartitionFidelity"));
+    json.value("energy", field(p, "PartitionEnergy"));
+    json.value("border_edges", (long long)field(p, "LayoutBorderEdges"));
+    json.value("corners", (long long)field(p, "LayoutCorners"));
+    json.value("locked_triangles", (long long)field(p, "LockedTriangles"));
+    std::vector<double> areas, frame;
+    for (int patch = 0; patch < ht::PatchCount; ++patch)
+      areas.push_back(field(p, ("PatchArea_" + std::string(ht::patchName(patch))).c_str()));
+    for (int k = 0; k < 9; ++k)
+      frame.push_back(field(p, "PartitionFrame", k));
+    json.array("patch_area", areas);
+    json.array("frame", frame);
+    json.endObject();
+  }
   json.value("self_intersections_found", (long long)field(f, "SelfIntersectionsFound"));
   json.value("self_intersections_left", (long long)field(f, "SelfIntersectionsLeft"));
   json.value("repair_hausdorff_distance", field(f, "RepairHausdorffDistance"));

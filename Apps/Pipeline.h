@@ -23,7 +23,10 @@ struct ParameterizeOptions
   bool enforceBijectivity = false;      // untangle inverted tets after the harmonic map (experimental)
   bool splitFlatElements = true;        // split tets flat by construction before solving
   int frame = 0;                        // vtkHTBoundaryPartition::Frames
+  double frameRotation[3] = { 0, 0, 0 }; // degrees (ParaView's Transform Rotate), frame 2 only
   vtkSmartPointer<vtkPolyData> labels;  // a surface with a PatchId cell array, or null
+  vtkSmartPointer<vtkPolyData> lockedLabels; // a surface with a LockedPatchId cell array
+                                             // (-1 free, 0..5 locked), or null
 };
 
 struct ParameterizeResult

@@ -19,6 +19,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -34,15 +35,24 @@ const char* const kUsage =
   "\n"
   "commands:\n"
   "  parameterize --input SURFACE --output DIR [--target-vertices N] [--max-volume V]\n"
-  "               [--radius-edge R] [--no-preserve-surface] [--frame principal|world]\n"
-  "               [--patches FILE] [--largest-component] [--repair-self-intersections]\n"
+  "               [--radius-edge R] [--no-preserve-surface]\n"
+  "               [--frame principal|world|rotation] [--frame-rotation X,Y,Z]\n"
+  "               [--patches FILE | --locked-patches FILE] [--largest-component]\n"
+  "               [--repair-self-intersections]\n"
   "               [--no-self-intersection-check] [--tetgen-time-limit SECONDS]\n"
   "               [--enforce-bijectivity] [--no-flat-split]\n"
   "      Tetrahedralizes a closed genus-0 surface (.obj .stl .ply .vtp .vtk, or a .vtu of\n"
   "      tetrahedra), partitions its boundary into six patches and computes the cuboid\n"
   "      map. Writes DIR/volume.vtu, DIR/cuboid.vtu, DIR/patches.vtp and DIR/report.json.\n"
+  "      --frame: the cuboid axes u, v, w (front = +u, left = +v, top = +w): the shape's\n"
+  "      principal axes matched to x, y, z (default), the world axes, or the world axes\n"
+  "      turned by --frame-rotation X,Y,Z: degrees about x, y, z as in ParaView's\n"
+  "      Transform filter (Rz Rx Ry); given alone it implies --frame rotation.\n"
   "      --patches FILE: user labels, a .txt with one label 0..5 per input triangle\n"
   "      (front back left right top bottom) or a surface file with a PatchId cell array.\n"
+  "      --locked-patches FILE: labels the automatic partition must keep, a .txt with one\n"
+  "      label per input triangle (-1 free, 0..5 locked) or a surface file with a\n"
+  "      LockedPatchId cell array.\n"
   "\n"
   "  transfer --source S --structure I --target T --output DIR [--frames N]\n"
   "           [--arap-iterations K] [--arap-weight W] [--target-vertices N]\n"
@@ -116,26 +126,36 @@ private:
   std::vector<std::string> Pending;
 };
 
-// User labels from --patches: a text file of labels per input triangle, or a surface.
-vtkSmartPointer<vtkPolyData> readLabels(const std::string& path, vtkPolyData* surface, std::string& error)
+// Labels from --patches (arrayName "PatchId") or --locked-patches ("LockedPatchId"): a
+// text file with one integer per input triangle, or a surface with the cell array. The
+// values are checked by the partition filter, which names the first bad one.
+vtkSmartPointer<vtkPolyData> readLabels(const std::string& path, const char* option,
+  const char* arrayName, vtkPolyData* surface, std::string& error)
 {
   if (path.size() > 4 && path.substr(path.size() - 4) == ".txt")
   {
     std::ifstream in(path);
     if (!in)
     {
-      error = "cannot open the patch file '" + path + "'";
+      error = "cannot open the " + std::string(option) + " file '" + path + "'";
       return nullptr;
     }
     vtkNew<vtkIntArray> labels;
-    labels->SetName("PatchId");
+    labels->SetName(arrayName);
     int label;
     while (in >> label)
       labels->InsertNextValue(label);
+    if (!in.eof())
+    {
+      error = "the " + std::string(option) + " file '" + path + "' has a non-integer entry after " +
+        std::to_string(labels->GetNumberOfTuples()) + " labels";
+      return nullptr;
+    }
     if (labels->GetNumberOfTuples() != surface->GetNumberOfCells())
     {
-      error = "the patch file has " + std::to_string(labels->GetNumberOfTuples()) +
-        " labels for " + std::to_string(surface->GetNumberOfCells()) + " input cells";
+      error = "the " + std::string(option) + " file has " +
+        std::to_string(labels->GetNumberOfTuples()) + " labels for " +
+        std::to_string(surface->GetNumberOfCells()) + " input cells";
       return nullptr;
     }
     auto labelled = vtkSmartPointer<vtkPolyData>::New();
@@ -147,18 +167,32 @@ vtkSmartPointer<vtkPolyData> readLabels(const std::string& path, vtkPolyData* su
   if (!data)
     return nullptr;
   vtkSmartPointer<vtkPolyData> labelled = asSurface(data);
-  if (!labelled->GetCellData()->GetArray("PatchId"))
+  if (!labelled->GetCellData()->GetArray(arrayName))
   {
-    error = "the patch file '" + path + "' has no PatchId cell array";
+    error = "the " + std::string(option) + " file '" + path + "' has no " + arrayName +
+      " cell array";
     return nullptr;
   }
   return labelled;
 }
 
+// "a,b,c" as three finite numbers.
+bool parseAngles(const std::string& text, double angles[3])
+{
+  std::istringstream in(text);
+  char comma1 = 0, comma2 = 0;
+  if (!(in >> angles[0] >> comma1 >> angles[1] >> comma2 >> angles[2]) || comma1 != ',' ||
+    comma2 != ',')
+    return false;
+  in >> std::ws;
+  return in.eof() && std::isfinite(angles[0]) && std::isfinite(angles[1]) &&
+    std::isfinite(angles[2]);
+}
+
 int parameterizeCommand(int argc, char** argv)
 {
   CommandLine args({ "input", "output", "target-vertices", "max-volume", "radius-edge", "frame", "patches",
-                     "tetgen-time-limit" },
+                     "tetgen-time-limit", "frame-rotation", "locked-patches" },
     { "no-preserve-surface", "largest-component", "repair-self-intersections",
       "no-self-intersection-check", "enforce-bijectivity", "no-flat-split" });
   std::string error;
@@ -180,10 +214,20 @@ int parameterizeCommand(int argc, char** argv)
   if (options.targetVertices < 0 || options.targetVertices > 100000000)
     return fail("--target-vertices must be between 0 and 100000000");
   options.preserveSurface = !args.has("no-preserve-surface");
-  const std::string frame = args.text("frame", "principal");
-  if (frame != "principal" && frame != "world")
-    return fail("--frame must be 'principal' or 'world'");
-  options.frame = frame == "world" ? 1 : 0;
+  const std::string frame =
+    args.text("frame", args.has("frame-rotation") ? "rotation" : "principal");
+  if (frame != "principal" && frame != "world" && frame != "rotation")
+    return fail("--frame must be 'principal', 'world' or 'rotation'");
+  options.frame = frame == "world" ? 1 : frame == "rotation" ? 2 : 0;
+  if (frame == "rotation" && !args.has("frame-rotation"))
+    return fail("--frame rotation needs --frame-rotation X,Y,Z (degrees)");
+  if (frame != "rotation" && args.has("frame-rotation"))
+    return fail("--frame-rotation goes with --frame rotation, not --frame " + frame);
+  if (args.has("frame-rotation") && !parseAngles(args.text("frame-rotation"), options.frameRotation))
+    return fail("--frame-rotation expects three angles in degrees as X,Y,Z, got '" +
+      args.text("frame-rotation") + "'");
+  if (args.has("patches") && args.has("locked-patches"))
+    return fail("--patches (a complete labelling) and --locked-patches exclude each other");
 
   const auto start = std::chrono::steady_clock::now();
   vtkSmartPointer<vtkDataObject> data = readMesh(args.text("input"), error);
@@ -198,8 +242,17 @@ int parameterizeCommand(int argc, char** argv)
   {
     if (!surface)
       return fail("--patches needs a surface input, not a tet mesh");
-    options.labels = readLabels(args.text("patches"), surface, error);
+    options.labels = readLabels(args.text("patches"), "--patches", "PatchId", surface, error);
     if (!options.labels)
+      return fail(error);
+  }
+  if (args.has("locked-patches"))
+  {
+    if (!surface)
+      return fail("--locked-patches needs a surface input, not a tet mesh");
+    options.lockedLabels =
+      readLabels(args.text("locked-patches"), "--locked-patches", "LockedPatchId", surface, error);
+    if (!options.lockedLabels)
       return fail(error);
   }
 

@@ -565,6 +565,15 @@ Eigen::Matrix3d frameFromRotation(const Eigen::Matrix3d& rotation)
   return rotation.transpose();
 }
 
+Eigen::Matrix3d rotationFromAngles(const Eigen::Vector3d& degrees)
+{
+  const Eigen::Vector3d radians = degrees * (EIGEN_PI / 180.0);
+  return (Eigen::AngleAxisd(radians.z(), Eigen::Vector3d::UnitZ()) *
+    Eigen::AngleAxisd(radians.x(), Eigen::Vector3d::UnitX()) *
+    Eigen::AngleAxisd(radians.y(), Eigen::Vector3d::UnitY()))
+    .toRotationMatrix();
+}
+
 double partitionFidelity(const SurfaceMesh& surface, const Eigen::Matrix3d& frame,
   const std::vector<int>& patchOfTriangle)
 {

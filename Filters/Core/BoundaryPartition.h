@@ -39,6 +39,13 @@ Eigen::Matrix3d principalAxesFrame(const SurfaceMesh& surface);
 // so that a shape rotated by rotation keeps the labels it had in the identity frame.
 Eigen::Matrix3d frameFromRotation(const Eigen::Matrix3d& rotation);
 
+// The rotation of ParaView's Transform filter for Rotate = (x, y, z) in degrees (and of
+// vtkProp3D::SetOrientation): Rz(z) Rx(x) Ry(y), i.e. a point is turned about y first, then
+// about x, then about z, each about the fixed world axis. A shape transformed with
+// Rotate = degrees gets, with frameFromRotation(rotationFromAngles(degrees)), the labels the
+// untransformed shape gets with the world axes.
+Eigen::Matrix3d rotationFromAngles(const Eigen::Vector3d& degrees);
+
 struct PartitionOptions
 {
   // Weight of the border length against fidelity: a border edge of length l costs

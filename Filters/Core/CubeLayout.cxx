@@ -137,6 +137,14 @@ std::vector<unsigned char> patchVertexMasks(const SurfaceMesh& surface,
   return masks;
 }
 
+const char* cubeLayoutRuleName(int rule)
+{
+  static const char* const names[CubeLayoutRuleCount] = { "labels", "closed_manifold",
+    "six_patches", "connected", "disks", "three_patches_at_most", "opposites_apart",
+    "four_neighbours", "eight_corners" };
+  return rule >= 0 && rule < CubeLayoutRuleCount ? names[rule] : "";
+}
+
 namespace
 {
 // Rules 1 (labels only) and 3 to 9, with the half-edge pairing known.
@@ -174,6 +182,8 @@ CubeLayoutReport checkCubeLayout(const SurfaceMesh& surface,
       triangles(t, 2) == triangles(t, 0))
       return fail("triangle " + std::to_string(t) + " repeats a vertex");
   }
+
+  report.rulePassed[RuleLabels] = true;
 
   // Rule 2: closed oriented manifold, needed for the edge pairing used below.
   std::vector<int> twin;
@@ -300,7 +310,28 @@ CubeLayoutReport checkPairedLayout(const SurfaceMesh& surface, const std::vector
     }
   }
 
-  // Rules 3 to 9.
+  // Rules 3 to 9: every flag first, then the first failure is named below. Rules 4 and 5
+  // are flagged over the present patches only.
+  std::array<bool, CubeLayoutRuleCount>& passed = report.rulePassed;
+  passed.fill(true);
+  for (int p = 0; p < PatchCount; ++p)
+  {
+    for (int q = p + 1; q < PatchCount; ++q)
+      if (q != oppositePatch(p) && sharedEdges[p][q] == 0)
+        passed[RuleFourNeighbours] = false;
+    passed[RuleSixPatches] = passed[RuleSixPatches] && report.triangleCount[p] > 0;
+    if (report.triangleCount[p] == 0)
+      continue; // rules 4 and 5 over the present patches: a missing one is rule 3's
+    passed[RuleConnected] = passed[RuleConnected] && report.components[p] == 1;
+    const int euler = patchVertices[p] - edgeCount[p] + report.triangleCount[p];
+    passed[RuleDisks] = passed[RuleDisks] && euler == 1 && report.boundaryLoops[p] == 1;
+  }
+  passed[RuleThreePatchesAtMost] = crowdedVertex < 0;
+  passed[RuleOppositesApart] = report.oppositeContactVertices == 0;
+  passed[RuleEightCorners] = report.corners == 8 &&
+    std::all_of(cornersOfCombination.begin(), cornersOfCombination.end(),
+      [](int n) { return n == 1; });
+
   for (int p = 0; p < PatchCount; ++p)
     if (report.triangleCount[p] == 0)
       return fail(std::string("patch '") + patchName(p) + "' is missing (no triangle has label " +

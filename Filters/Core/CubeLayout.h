@@ -10,6 +10,26 @@
 
 namespace ht
 {
+// The rules of checkCubeLayout below, in the order they are checked.
+enum CubeLayoutRule : int
+{
+  RuleLabels = 0,          // 1. one label 0..5 per triangle
+  RuleClosedManifold,      // 2. closed, consistently oriented edge-manifold
+  RuleSixPatches,          // 3. all six patches present
+  RuleConnected,           // 4. each patch one edge-connected region
+  RuleDisks,               // 5. each patch a topological disk
+  RuleThreePatchesAtMost,  // 6. no vertex meets more than three patches
+  RuleOppositesApart,      // 7. opposite patches share no vertex
+  RuleFourNeighbours,      // 8. each patch borders its four non-opposite patches
+  RuleEightCorners,        // 9. 8 corners, one per {front|back} x {left|right} x {top|bottom}
+  CubeLayoutRuleCount
+};
+
+// A short identifier of a rule ("labels", "closed_manifold", "six_patches", "connected",
+// "disks", "three_patches_at_most", "opposites_apart", "four_neighbours", "eight_corners"),
+// used in field data and report.json; "" outside the range.
+const char* cubeLayoutRuleName(int rule);
+
 // Statistics of a labelling and the verdict. Arrays are indexed by Patch. The statistics
 // are filled whenever the input is well formed (rules 1 and 2 below pass), even when a
 // later rule fails, so a caller can show what is wrong.
@@ -17,6 +37,11 @@ struct CubeLayoutReport
 {
   bool valid = false;
   std::string failedRule; // one line naming the first failed rule and where; empty when valid
+  // Whether each rule (CubeLayoutRule) holds. Rules 3 to 9 are all evaluated once rules 1
+  // and 2 pass, so several can be false; when rule 1 or 2 fails, the rules after it are
+  // false (not evaluated). Rules 4 and 5 are flagged over the patches present (a missing
+  // patch breaks rule 3, and rule 8 for its neighbours). valid is the conjunction of all.
+  std::array<bool, CubeLayoutRuleCount> rulePassed{};
   std::array<int, 6> triangleCount{};
   std::array<double, 6> area{};
   std::array<int, 6> components{};    // edge-connected components per patch

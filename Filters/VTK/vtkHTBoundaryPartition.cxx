@@ -4,11 +4,14 @@
 #include "BoundarySurface.h"
 #include "CubeLayout.h"
 #include "FlatElements.h"
+#include "PartitionMesh.h"
 #include "vtkHTCoreAdapter.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkGenericCell.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -24,6 +27,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <sstream>
 
 vtkStandardNewMacro(vtkHTBoundaryPartition);
 
@@ -32,11 +36,13 @@ vtkHTBoundaryPartition::vtkHTBoundaryPartition()
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
   this->SetPatchArrayName("PatchId");
+  this->SetLockedArrayName("LockedPatchId");
 }
 
 vtkHTBoundaryPartition::~vtkHTBoundaryPartition()
 {
   this->SetPatchArrayName(nullptr);
+  this->SetLockedArrayName(nullptr);
 }
 
 int vtkHTBoundaryPartition::FillInputPortInformation(int port, vtkInformation* info)
@@ -59,18 +65,31 @@ int vtkHTBoundaryPartition::FillOutputPortInformation(int port, vtkInformation* 
 
 namespace
 {
-// Labels of the boundary triangles taken from a labelled input surface. Triangles that
-// coincide with an input triangle (same SurfacePointId triple) take its label exactly;
-// the others take the label of the input cell nearest to their centroid.
-ht::Status userLabels(vtkUnstructuredGrid* mesh, vtkPolyData* labelled, const char* arrayName,
+// The values of the cell array arrayName of the labelled surface carried to the boundary
+// triangles. Triangles that coincide with an input triangle (same SurfacePointId triple)
+// take its value exactly; the others take the value of the input cell nearest to their
+// centroid. Every input value must be an integer in lowest..5 (lowest: 0 for a complete
+// labelling, -1 for locks, -1 meaning free); what names the array in messages.
+ht::Status labelsFromSurface(vtkUnstructuredGrid* mesh, vtkPolyData* labelled,
+  vtkDataArray* patchArray, const std::string& what, int lowest,
   const ht::SurfaceMesh& boundary, std::vector<int>& labels)
 {
-  vtkDataArray* patchArray =
-    labelled ? labelled->GetCellData()->GetArray(arrayName ? arrayName : "") : nullptr;
-  if (!labelled || !patchArray)
-    return ht::Status::failure(std::string("user labels need a surface on input 1 with a cell array '") +
-      (arrayName ? arrayName : "") + "'");
   const vtkIdType nc = labelled->GetNumberOfCells();
+  if (patchArray->GetNumberOfComponents() != 1 || patchArray->GetNumberOfTuples() != nc)
+    return ht::Status::failure(what + " has " + std::to_string(patchArray->GetNumberOfTuples()) +
+      " tuples of " + std::to_string(patchArray->GetNumberOfComponents()) +
+      " components for " + std::to_string(nc) + " cells, expected one value per cell");
+  const std::string range = lowest < 0 ? "-1 (free) or 0..5" : "0..5";
+  for (vtkIdType c = 0; c < nc; ++c)
+  {
+    const double value = patchArray->GetComponent(c, 0);
+    if (!(value >= lowest && value <= 5 && value == double(int(value))))
+    {
+      std::ostringstream text;
+      text << what << " has the value " << value << " on cell " << c << ", expected " << range;
+      return ht::Status::failure(text.str());
+    }
+  }
   std::map<std::array<vtkIdType, 3>, vtkIdType> cellOfTriangle;
   for (vtkIdType c = 0; c < nc; ++c)
   {
@@ -88,7 +107,7 @@ ht::Status userLabels(vtkUnstructuredGrid* mesh, vtkPolyData* labelled, const ch
   bool locatorBuilt = false;
   vtkNew<vtkGenericCell> cell;
   labels.resize(size_t(boundary.triangles.rows()));
-  int invalid = 0;
+  int unlabelled = 0;
   for (Eigen::Index f = 0; f < boundary.triangles.rows(); ++f)
   {
     vtkIdType source = -1;
@@ -102,7 +121,7 @@ ht::Status userLabels(vtkUnstructuredGrid* mesh, vtkPolyData* labelled, const ch
       if (key[0] >= 0 && it != cellOfTriangle.end())
         source = it->second;
     }
-    if (source < 0)
+    if (source < 0 && nc > 0)
     {
       if (!locatorBuilt)
       {
@@ -117,14 +136,58 @@ ht::Status userLabels(vtkUnstructuredGrid* mesh, vtkPolyData* labelled, const ch
       int subId;
       locator->FindClosestPoint(centroid, closest, cell, source, subId, distance2);
     }
-    const double value = source >= 0 ? patchArray->GetComponent(source, 0) : -1;
-    labels[size_t(f)] = int(value);
-    invalid += !(value >= 0 && value <= 5 && value == double(int(value)));
+    labels[size_t(f)] = source >= 0 ? int(patchArray->GetComponent(source, 0)) : lowest - 1;
+    unlabelled += source < 0;
   }
-  if (invalid > 0)
-    return ht::Status::failure("the user PatchId array has " + std::to_string(invalid) +
-      " boundary triangles without a label in 0..5");
+  if (unlabelled > 0)
+    return ht::Status::failure(what + ": " + std::to_string(unlabelled) +
+      " boundary triangles have no input cell to take a value from");
   return ht::Status::success();
+}
+
+ht::Status userLabels(vtkUnstructuredGrid* mesh, vtkPolyData* labelled, const char* arrayName,
+  const ht::SurfaceMesh& boundary, std::vector<int>& labels)
+{
+  const std::string name = arrayName ? arrayName : "";
+  vtkDataArray* patchArray = labelled ? labelled->GetCellData()->GetArray(name.c_str()) : nullptr;
+  if (!labelled || !patchArray)
+    return ht::Status::failure(
+      "user labels need a surface on input 1 with a cell array '" + name + "'");
+  return labelsFromSurface(
+    mesh, labelled, patchArray, "the user label array '" + name + "'", 0, boundary, labels);
+}
+
+void setPartitionFields(vtkFieldData* fields, const ht::CubeLayoutReport& layout,
+  const Eigen::Matrix3d& frame, double fidelity, double energy, const std::string& method,
+  int lockedTriangles)
+{
+  vtkHTCoreAdapter::setField(fields, "LayoutValid", layout.valid ? 1.0 : 0.0);
+  for (int rule = 0; rule < ht::CubeLayoutRuleCount; ++rule)
+    vtkHTCoreAdapter::setField(fields,
+      (std::string("LayoutRule_") + ht::cubeLayoutRuleName(rule)).c_str(),
+      layout.rulePassed[size_t(rule)] ? 1.0 : 0.0);
+  vtkHTCoreAdapter::setField(fields, "LayoutCorners", double(layout.corners));
+  vtkHTCoreAdapter::setField(fields, "LayoutBorderEdges", double(layout.borderEdges));
+  vtkHTCoreAdapter::setField(fields, "PartitionFidelity", fidelity);
+  vtkHTCoreAdapter::setField(fields, "PartitionEnergy", energy);
+  vtkHTCoreAdapter::setField(fields, "PartitionMethod", method);
+  vtkHTCoreAdapter::setField(fields, "LockedTriangles", double(lockedTriangles));
+  vtkNew<vtkDoubleArray> frameArray;
+  frameArray->SetName("PartitionFrame");
+  frameArray->SetNumberOfComponents(9);
+  frameArray->SetNumberOfTuples(1);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      frameArray->SetComponent(0, 3 * r + c, frame(r, c));
+  fields->RemoveArray("PartitionFrame");
+  fields->AddArray(frameArray);
+  for (int p = 0; p < ht::PatchCount; ++p)
+  {
+    const std::string name = ht::patchName(p);
+    vtkHTCoreAdapter::setField(fields, ("PatchTriangles_" + name).c_str(),
+      double(layout.triangleCount[size_t(p)]));
+    vtkHTCoreAdapter::setField(fields, ("PatchArea_" + name).c_str(), layout.area[size_t(p)]);
+  }
 }
 }
 
@@ -157,8 +220,24 @@ int vtkHTBoundaryPartition::RequestData(
   }
   this->UpdateProgress(0.2);
 
+  if (this->Frame == Rotation &&
+    !Eigen::Vector3d(this->FrameRotation[0], this->FrameRotation[1], this->FrameRotation[2])
+       .allFinite())
+  {
+    vtkErrorMacro(<< "FrameRotation must be three finite angles in degrees.");
+    return 0;
+  }
+  const Eigen::Matrix3d frame = this->Frame == WorldAxes ? Eigen::Matrix3d::Identity()
+    : this->Frame == Rotation
+    ? ht::frameFromRotation(ht::rotationFromAngles(
+        Eigen::Vector3d(this->FrameRotation[0], this->FrameRotation[1], this->FrameRotation[2])))
+    : ht::principalAxesFrame(boundary.surface);
+
   std::vector<int> labels;
   ht::CubeLayoutReport layout;
+  std::string method;
+  double energy = 0;
+  int lockedTriangles = 0;
   if (this->Method == UserLabels)
   {
     ok = userLabels(input, labelled, this->PatchArrayName, boundary.surface, labels);
@@ -168,21 +247,48 @@ int vtkHTBoundaryPartition::RequestData(
       return 0;
     }
     layout = ht::checkCubeLayout(boundary.surface, labels);
+    method = "user labels";
+    ht::PartitionMesh partitionMesh;
+    if (layout.valid && ht::buildPartitionMesh(boundary.surface, partitionMesh))
+      energy = ht::labellingEnergy(partitionMesh,
+        ht::partitionCosts(partitionMesh, frame, ht::PartitionOptions().smoothness, {}), labels);
   }
   else
   {
-    const Eigen::Matrix3d frame = this->Frame == WorldAxes
-      ? Eigen::Matrix3d::Identity()
-      : ht::principalAxesFrame(boundary.surface);
-    ht::PartitionResult partition = ht::partitionByDominantNormal(boundary.surface, frame);
+    ht::PartitionOptions options;
+    const std::string lockedName = this->LockedArrayName ? this->LockedArrayName : "";
+    if (labelled)
+    {
+      if (vtkDataArray* locked = labelled->GetCellData()->GetArray(lockedName.c_str()))
+      {
+        ok = labelsFromSurface(input, labelled, locked,
+          "the locked label array '" + lockedName + "'", -1, boundary.surface,
+          options.lockedLabels);
+        if (!ok)
+        {
+          vtkErrorMacro(<< ok.message);
+          return 0;
+        }
+        lockedTriangles = int(std::count_if(options.lockedLabels.begin(),
+          options.lockedLabels.end(), [](int label) { return label >= 0; }));
+      }
+      else
+        vtkWarningMacro(<< "The labelled surface has no cell array '" << lockedName
+                        << "': no labels are locked.");
+    }
+    ht::PartitionResult partition =
+      ht::partitionByDominantNormal(boundary.surface, frame, options);
     labels = std::move(partition.patchOfTriangle);
     layout = partition.layout;
+    method = partition.method;
+    energy = partition.energy;
   }
   if (!layout.valid)
   {
     vtkErrorMacro(<< "The boundary partition is not a valid cube layout: " << layout.failedRule);
     return 0;
   }
+  const double fidelity = ht::partitionFidelity(boundary.surface, frame, labels);
   this->UpdateProgress(0.8);
 
   std::vector<unsigned char> masks = ht::patchVertexMasks(boundary.surface, labels);
@@ -221,20 +327,11 @@ int vtkHTBoundaryPartition::RequestData(
   output->GetPointData()->AddArray(maskArray);
 
   vtkFieldData* fields = output->GetFieldData();
-  vtkHTCoreAdapter::setField(fields, "LayoutValid", 1.0);
+  setPartitionFields(fields, layout, frame, fidelity, energy, method, lockedTriangles);
   vtkHTCoreAdapter::setField(fields, "FlatElementsBefore", double(flat.before.total()));
   vtkHTCoreAdapter::setField(fields, "ForcedFoldsBefore", double(flat.foldsBefore.total()));
   vtkHTCoreAdapter::setField(fields, "FlatSplitNewVertices", double(flat.newVertices));
   vtkHTCoreAdapter::setField(fields, "FlatElementsRemaining", double(flat.remaining));
-  vtkHTCoreAdapter::setField(fields, "LayoutCorners", double(layout.corners));
-  vtkHTCoreAdapter::setField(fields, "LayoutBorderEdges", double(layout.borderEdges));
-  for (int p = 0; p < ht::PatchCount; ++p)
-  {
-    const std::string name = ht::patchName(p);
-    vtkHTCoreAdapter::setField(fields, ("PatchTriangles_" + name).c_str(),
-      double(layout.triangleCount[size_t(p)]));
-    vtkHTCoreAdapter::setField(fields, ("PatchArea_" + name).c_str(), layout.area[size_t(p)]);
-  }
 
   surfaceOutput->SetPoints(output->GetPoints());
   vtkNew<vtkCellArray> boundaryCells;
@@ -251,6 +348,8 @@ int vtkHTBoundaryPartition::RequestData(
   surfaceOutput->GetCellData()->AddArray(patchId);
   surfaceOutput->GetCellData()->SetActiveScalars("PatchId");
   surfaceOutput->GetPointData()->PassData(output->GetPointData());
+  setPartitionFields(
+    surfaceOutput->GetFieldData(), layout, frame, fidelity, energy, method, lockedTriangles);
   return 1;
 }
 
@@ -259,6 +358,10 @@ void vtkHTBoundaryPartition::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Method: " << this->Method << "\n";
   os << indent << "Frame: " << this->Frame << "\n";
+  os << indent << "FrameRotation: " << this->FrameRotation[0] << " " << this->FrameRotation[1]
+     << " " << this->FrameRotation[2] << "\n";
+  os << indent << "LockedArrayName: " << (this->LockedArrayName ? this->LockedArrayName : "(none)")
+     << "\n";
   os << indent << "SplitFlatElements: " << this->SplitFlatElements << "\n";
   os << indent << "PatchArrayName: " << (this->PatchArrayName ? this->PatchArrayName : "(none)")
      << "\n";

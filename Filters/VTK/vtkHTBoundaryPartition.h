@@ -3,13 +3,21 @@
  * @brief Splits the boundary of a tet mesh into the six cuboid patches.
  *
  * Input 0: the tet mesh (vtkUnstructuredGrid of tetrahedra, e.g. from vtkHTTetrahedralize).
- * Input 1 (optional): a labelled surface: a vtkPolyData with an integer cell array
- *   (PatchArrayName, default "PatchId", values 0..5 = front, back, left, right, top,
- *   bottom). Used when Method is UserLabels: each boundary triangle takes the label of
- *   the input triangle it coincides with (through "SurfacePointId"), or of the nearest
- *   input cell when the surface was refined.
+ * Input 1 (optional): a labelled surface, usually the surface the tet mesh was made from:
+ *   a vtkPolyData with an integer cell array of labels (0..5 = front, back, left, right,
+ *   top, bottom). Each boundary triangle takes the value of the input triangle it
+ *   coincides with (through "SurfacePointId"), or of the nearest input cell when the
+ *   surface was refined. Which array is read depends on Method:
+ *   - UserLabels: PatchArrayName (default "PatchId"), a complete labelling, taken as is;
+ *   - DominantNormal: LockedArrayName (default "LockedPatchId"), -1 = free, 0..5 = the
+ *     label the triangle must keep (PartitionOptions::lockedLabels); without that array
+ *     nothing is locked (a warning says so).
  * Output 0: the tet mesh with the point array "PatchMask" (bit p set when the vertex
- *   lies on patch p) and field data describing the layout.
+ *   lies on patch p) and field data describing the layout: PartitionFidelity (area-
+ *   weighted mean of 1 - n . d), PartitionEnergy, PartitionMethod, PartitionFrame (9
+ *   values, rows u, v, w), LockedTriangles, LayoutValid, LayoutRule_<rule> (1 per rule of
+ *   the cube-layout check that holds), LayoutCorners, LayoutBorderEdges,
+ *   PatchTriangles_<patch>, PatchArea_<patch>. Output 1 carries the same field data.
  * Output 1: the boundary surface (vtkPolyData) with the cell array "PatchId".
  *
  * The layout is checked (six disks, cube adjacency, opposite patches never touching,
@@ -36,7 +44,8 @@ public:
   enum Frames
   {
     PrincipalAxes = 0, ///< principal axes of the surface, matched to x, y, z (default)
-    WorldAxes = 1      ///< u = x, v = y, w = z
+    WorldAxes = 1,     ///< u = x, v = y, w = z
+    Rotation = 2       ///< the world axes turned by FrameRotation
   };
 
   ///@{
@@ -45,14 +54,31 @@ public:
   ///@}
 
   ///@{
-  vtkSetClampMacro(Frame, int, PrincipalAxes, WorldAxes);
+  vtkSetClampMacro(Frame, int, PrincipalAxes, Rotation);
   vtkGetMacro(Frame, int);
+  ///@}
+
+  ///@{
+  /// The rotation of the frame when Frame is Rotation: angles in degrees about x, y, z,
+  /// the same convention as the Rotate of ParaView's Transform filter (Rz Rx Ry). The
+  /// frame is the world axes turned by it (u = R x, v = R y, w = R z), so a shape
+  /// rotated by Transform with Rotate = (a, b, c) and partitioned with FrameRotation =
+  /// (a, b, c) gets the labels the unrotated shape gets with WorldAxes. Default (0, 0, 0).
+  vtkSetVector3Macro(FrameRotation, double);
+  vtkGetVector3Macro(FrameRotation, double);
   ///@}
 
   ///@{
   /// Name of the cell array holding user labels on input 1 (default "PatchId").
   vtkSetStringMacro(PatchArrayName);
   vtkGetStringMacro(PatchArrayName);
+  ///@}
+
+  ///@{
+  /// Name of the cell array of locked labels on input 1, read when Method is
+  /// DominantNormal (default "LockedPatchId"; -1 free, 0..5 locked).
+  vtkSetStringMacro(LockedArrayName);
+  vtkGetStringMacro(LockedArrayName);
   ///@}
 
   ///@{
@@ -79,7 +105,9 @@ protected:
 
   int Method = DominantNormal;
   int Frame = PrincipalAxes;
+  double FrameRotation[3] = { 0, 0, 0 };
   char* PatchArrayName = nullptr;
+  char* LockedArrayName = nullptr;
   bool SplitFlatElements = true;
 
 private:

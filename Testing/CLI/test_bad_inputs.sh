@@ -103,7 +103,7 @@ printf '0\n1\n' >"$work/short.txt"
 for k in 1 2 3 4 5 6 7 8 9 10 11 12; do echo 9; done >"$work/range.txt"
 printf '1\n1\n0\n0\n1\n1\n0\n0\n2\n2\n3\n3\n' >"$work/missing.txt"
 expect_failure patches_count "2 labels for 12 input cells" "$cli" parameterize --input "$work/cube.obj" --patches "$work/short.txt"
-expect_failure patches_range "without a label in 0..5" "$cli" parameterize --input "$work/cube.obj" --patches "$work/range.txt"
+expect_failure patches_range "the value 9 on cell 0, expected 0..5" "$cli" parameterize --input "$work/cube.obj" --patches "$work/range.txt"
 expect_failure patches_missing "is missing" "$cli" parameterize --input "$work/cube.obj" --patches "$work/missing.txt"
 # ... and a valid user labelling is taken unchanged.
 printf '5\n5\n4\n4\n3\n3\n0\n0\n2\n2\n1\n1\n' >"$work/labels.txt"

@@ -352,6 +352,87 @@ TEST(CubeLayoutPartition, LockedLabelsAreValidated)
     "triangle 7 is locked to label 6"));
 }
 
+// The rules a report marks as broken, by name.
+std::vector<std::string> brokenRules(const ht::CubeLayoutReport& report)
+{
+  std::vector<std::string> names;
+  for (int rule = 0; rule < ht::CubeLayoutRuleCount; ++rule)
+    if (!report.rulePassed[size_t(rule)])
+      names.push_back(ht::cubeLayoutRuleName(rule));
+  return names;
+}
+
+TEST(CubeLayout, RuleFlagsMarkEveryBrokenRule)
+{
+  using Names = std::vector<std::string>;
+  const SurfaceMesh cube = unitCube();
+  EXPECT_EQ(brokenRules(ht::checkCubeLayout(cube, labelCube(cube))), Names{});
+
+  // Top relabelled front: top is missing, front reaches back across the top, so no edge
+  // between top and the others and no corner with top.
+  const ht::CubeLayoutReport missing = ht::checkCubeLayout(cube,
+    labelCube(cube, [](int face, const Eigen::RowVector3d&) {
+      return face == ht::Top ? int(ht::Front) : -1;
+    }));
+  EXPECT_EQ(brokenRules(missing),
+    (Names{ "six_patches", "opposites_apart", "four_neighbours", "eight_corners" }));
+  EXPECT_TRUE(mentions(missing.failedRule, "patch 'top' is missing"));
+
+  // The annulus: left takes the top face and gives the middle of its face to top.
+  const ht::CubeLayoutReport annulus = ht::checkCubeLayout(cube,
+    labelCube(cube, [](int face, const Eigen::RowVector3d& c) {
+      if (face == ht::Top)
+        return int(ht::Left);
+      const bool middleOfLeft =
+        face == ht::Left && std::abs(c.x() - 0.5) < 0.25 && std::abs(c.z() - 0.5) < 0.25;
+      return middleOfLeft ? int(ht::Top) : -1;
+    }));
+  EXPECT_EQ(brokenRules(annulus),
+    (Names{ "disks", "opposites_apart", "four_neighbours", "eight_corners" }));
+
+  // Rule 1 fails: the later rules are not evaluated and read as broken; rule 2 fails:
+  // rule 1 holds.
+  std::vector<int> outOfRange = labelCube(cube);
+  outOfRange[0] = 7;
+  EXPECT_EQ(brokenRules(ht::checkCubeLayout(cube, outOfRange)).size(), size_t(ht::CubeLayoutRuleCount));
+  SurfaceMesh flipped = cube;
+  std::swap(flipped.triangles(0, 1), flipped.triangles(0, 2));
+  const ht::CubeLayoutReport notOriented = ht::checkCubeLayout(flipped, labelCube(cube));
+  EXPECT_TRUE(notOriented.rulePassed[ht::RuleLabels]);
+  EXPECT_FALSE(notOriented.rulePassed[ht::RuleClosedManifold]);
+}
+
+TEST(CubeLayoutPartition, RotationFromAnglesIsParaViewsTransform)
+{
+  // Measured in pvpython: Transform(Rotate = [30, 40, 50]) moves the point (1, 2, 3) to
+  // (1.0391379594802856, 2.6453585624694824, 2.4335713386535645).
+  const Eigen::Matrix3d rotation = ht::rotationFromAngles(Eigen::Vector3d(30, 40, 50));
+  const Eigen::Vector3d moved = rotation * Eigen::Vector3d(1, 2, 3);
+  EXPECT_NEAR(moved.x(), 1.0391379594802856, 1e-6);
+  EXPECT_NEAR(moved.y(), 2.6453585624694824, 1e-6);
+  EXPECT_NEAR(moved.z(), 2.4335713386535645, 1e-6);
+  EXPECT_TRUE((rotation * rotation.transpose()).isIdentity(1e-12));
+  EXPECT_NEAR(rotation.determinant(), 1.0, 1e-12);
+}
+
+TEST(CubeLayoutPartition, ExplicitFrameOfARotatedBoxGivesItsOwnLabels)
+{
+  // A box rotated by angles (as ParaView's Transform does) and partitioned in the frame of
+  // the same angles gets the labels the unrotated box gets in the world frame.
+  SurfaceMesh box = ht::testing::boxSurface(3, 1, 2, 4);
+  const std::vector<int> unrotated = labelCube(box);
+  const Eigen::Matrix3d rotation = ht::rotationFromAngles(Eigen::Vector3d(100, -35, 60));
+  box.points = box.points * rotation.transpose();
+  const ht::PartitionResult result =
+    ht::partitionByDominantNormal(box, ht::frameFromRotation(rotation));
+  ASSERT_TRUE(result.layout.valid) << result.layout.failedRule;
+  EXPECT_EQ(result.patchOfTriangle, unrotated);
+  EXPECT_NEAR(result.fidelity, 0.0, 1e-9);
+  // The world frame labels the rotated box otherwise.
+  const ht::PartitionResult world = ht::partitionByDominantNormal(box, Eigen::Matrix3d::Identity());
+  EXPECT_NE(world.patchOfTriangle, unrotated);
+}
+
 TEST(CubeLayout, CheckWithKnownTwinsAgrees)
 {
   const SurfaceMesh cube = unitCube();

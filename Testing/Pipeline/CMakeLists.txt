@@ -6,6 +6,11 @@ target_link_libraries(TestPipeline PRIVATE HarmonicTransferApp GTest::gtest_main
 target_compile_definitions(TestPipeline PRIVATE HT_SHARED_DATA_DIR="${HT_SHARED_DATA_DIR}")
 gtest_discover_tests(TestPipeline DISCOVERY_TIMEOUT 60 PROPERTIES LABELS pipeline)
 
+add_executable(TestPartitionFilter TestPartitionFilter.cxx)
+target_link_libraries(TestPartitionFilter PRIVATE HarmonicTransferApp GTest::gtest_main
+  VTK::CommonTransforms VTK::CommonExecutionModel)
+gtest_discover_tests(TestPartitionFilter DISCOVERY_TIMEOUT 60 PROPERTIES LABELS pipeline)
+
 add_executable(TestTransfer TestTransfer.cxx)
 target_link_libraries(TestTransfer PRIVATE HarmonicTransferApp GTest::gtest_main VTK::IOXML
   VTK::FiltersSources VTK::FiltersGeneral VTK::FiltersCore VTK::CommonExecutionModel)
@@ -29,6 +34,9 @@ set_tests_properties(cli.bench_smoke PROPERTIES LABELS cli)
 
 add_test(NAME cli.bad_inputs
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_bad_inputs.sh" $<TARGET_FILE:harmonic-transfer>)
+add_test(NAME cli.partition_options
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_partition_options.sh" $<TARGET_FILE:harmonic-transfer>)
+set_tests_properties(cli.partition_options PROPERTIES LABELS cli)
 add_test(NAME cli.parameterize_bunny
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_parameterize.sh" $<TARGET_FILE:harmonic-transfer>
     "${HT_SHARED_DATA_DIR}")
@@ -50,6 +58,9 @@ if (HT_PVPYTHON AND HT_XVFB_RUN)
       "${CMAKE_CURRENT_SOURCE_DIR}/../Python/test_morph_animation.py")
   add_test(NAME python.wrapped_module
     COMMAND "${HT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/../Python/test_wrapped_module.py")
+  add_test(NAME python.partition_frame
+    COMMAND "${HT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/../Python/test_partition_frame.py")
+  set_tests_properties(python.partition_frame PROPERTIES ENVIRONMENT "${ht_python_env}" LABELS python)
   set_tests_properties(python.plugin_pipeline python.morph_animation python.wrapped_module PROPERTIES
     ENVIRONMENT "${ht_python_env}" LABELS python)
   # xvfb-run -a picks a free display racily: tests that start an X server run one at a time.
