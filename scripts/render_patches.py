@@ -1,12 +1,12 @@
 """Renders the PatchId of a partition (patches.vtp from `harmonic-transfer parameterize`) to a PNG.
 
-    xvfb-run -a pvpython --force-offscreen-rendering scripts/render_patches.py PNG PATCHES.vtp [TITLE]
+    xvfb-run -a pvpython --force-offscreen-rendering scripts/render_patches.py PNG PATCHES.vtp [TITLE [WxH]]
 
 Two views of the same surface: from the front-left-top corner of the partition's frame
 (u + v + w, with w up) and from the back-right-bottom corner (-u - v - w), so that all six
 patches are seen. The frame is read from the field data (PartitionFrame), so a rotated
-shape is seen the way its frame sees it. Colours: front red, back dark red, left green,
-right dark green, top blue, bottom dark blue (opposite patches in two shades of a hue).
+shape is seen the way its frame sees it. Colours: front red, back yellow, left green,
+right cyan, top blue, bottom magenta.
 """
 import sys
 
@@ -17,6 +17,7 @@ from paraview.simple import (ColorBy, CreateLayout, CreateView,
 
 png, path = sys.argv[1], sys.argv[2]
 title = sys.argv[3] if len(sys.argv) > 3 else path
+resolution = [int(x) for x in sys.argv[4].split("x")] if len(sys.argv) > 4 else [1000, 460]
 patches = OpenDataFile(path)
 patches.UpdatePipeline()
 data = servermanager.Fetch(patches)
@@ -38,8 +39,8 @@ center = [(bounds[2 * k] + bounds[2 * k + 1]) / 2 for k in range(3)]
 lut = GetColorTransferFunction("PatchId")
 lut.InterpretValuesAsCategories = 1
 lut.Annotations = ["0", "front", "1", "back", "2", "left", "3", "right", "4", "top", "5", "bottom"]
-lut.IndexedColors = [0.90, 0.20, 0.15, 0.50, 0.05, 0.05, 0.30, 0.75, 0.25, 0.05, 0.40, 0.10,
-                     0.25, 0.50, 0.95, 0.05, 0.10, 0.45]
+lut.IndexedColors = [0.89, 0.10, 0.11, 1.00, 0.85, 0.20, 0.20, 0.70, 0.25, 0.30, 0.85, 0.90,
+                     0.15, 0.35, 0.85, 0.80, 0.35, 0.80]
 
 layout = CreateLayout("patches")
 layout.SplitHorizontal(0, 0.5)
@@ -69,13 +70,17 @@ bar.Title = "PatchId"
 bar.ComponentTitle = ""
 bar.LabelColor = [0, 0, 0]
 bar.TitleColor = [0, 0, 0]
+bar.WindowLocation = "Upper Right Corner"
+bar.ScalarBarLength = 0.3
+bar.TitleFontSize = 10
+bar.LabelFontSize = 10
 caption = Text(Text=f"{field_text('PartitionMethod')}, fidelity {float(field_text('PartitionFidelity')):.3f}, "
                     f"{field_text('LayoutBorderEdges')} border edges")
-caption_display = Show(caption, views[1])
+caption_display = Show(caption, views[0])
 caption_display.WindowLocation = "Lower Left Corner"
 caption_display.FontSize = 12
 caption_display.Color = [0, 0, 0]
 for view in views:
     Render(view)
-SaveScreenshot(png, layout, ImageResolution=[1000, 460])
+SaveScreenshot(png, layout, ImageResolution=resolution)
 print("render: wrote", png)
