@@ -105,7 +105,9 @@ int benchCommand(int argc, char** argv)
     vtkFieldData* f = result.volume->GetFieldData();
     (void)f;
     samples.add("tetrahedralize_stage", result.secondsTetrahedralize);
-    samples.add("partition", result.secondsPartition);
+    samples.add("partition", result.secondsPartition); // the whole filter
+    samples.add("partition_labelling", field(result.patches, "PartitionLabellingSeconds"));
+    samples.add("partition_flat_split", field(result.patches, "FlatSplitSeconds"));
     samples.add("assemble", field(result.volume, "AssemblySeconds"));
     samples.add("solve_u", field(result.volume, "SolveSeconds_u"));
     samples.add("solve_v", field(result.volume, "SolveSeconds_v"));

@@ -250,6 +250,8 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.beginObject("timings_s");
   json.value("tetrahedralize", result.secondsTetrahedralize);
   json.value("partition", result.secondsPartition);
+  json.value("partition_labelling", field(result.patches->GetFieldData(), "PartitionLabellingSeconds"));
+  json.value("partition_flat_split", field(result.patches->GetFieldData(), "FlatSplitSeconds"));
   json.value("assemble", field(f, "AssemblySeconds"));
   json.value("solve_u", field(f, "SolveSeconds_u"));
   json.value("solve_v", field(f, "SolveSeconds_v"));

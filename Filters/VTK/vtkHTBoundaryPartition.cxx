@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <map>
 #include <sstream>
 
@@ -219,6 +220,7 @@ int vtkHTBoundaryPartition::RequestData(
     return 0;
   }
   this->UpdateProgress(0.2);
+  const auto labellingStart = std::chrono::steady_clock::now();
 
   if (this->Frame == Rotation &&
     !Eigen::Vector3d(this->FrameRotation[0], this->FrameRotation[1], this->FrameRotation[2])
@@ -289,7 +291,10 @@ int vtkHTBoundaryPartition::RequestData(
     return 0;
   }
   const double fidelity = ht::partitionFidelity(boundary.surface, frame, labels);
+  const double labellingSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - labellingStart).count();
   this->UpdateProgress(0.8);
+  const auto splitStart = std::chrono::steady_clock::now();
 
   std::vector<unsigned char> masks = ht::patchVertexMasks(boundary.surface, labels);
   ht::Triangles triangles = boundary.surface.triangles;
@@ -319,6 +324,8 @@ int vtkHTBoundaryPartition::RequestData(
   }
   else
     output->ShallowCopy(input);
+  const double splitSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - splitStart).count();
   vtkNew<vtkUnsignedCharArray> maskArray;
   maskArray->SetName("PatchMask");
   maskArray->SetNumberOfTuples(vtkIdType(masks.size()));
@@ -328,6 +335,8 @@ int vtkHTBoundaryPartition::RequestData(
 
   vtkFieldData* fields = output->GetFieldData();
   setPartitionFields(fields, layout, frame, fidelity, energy, method, lockedTriangles);
+  vtkHTCoreAdapter::setField(fields, "PartitionLabellingSeconds", labellingSeconds);
+  vtkHTCoreAdapter::setField(fields, "FlatSplitSeconds", splitSeconds);
   vtkHTCoreAdapter::setField(fields, "FlatElementsBefore", double(flat.before.total()));
   vtkHTCoreAdapter::setField(fields, "ForcedFoldsBefore", double(flat.foldsBefore.total()));
   vtkHTCoreAdapter::setField(fields, "FlatSplitNewVertices", double(flat.newVertices));
@@ -350,6 +359,9 @@ int vtkHTBoundaryPartition::RequestData(
   surfaceOutput->GetPointData()->PassData(output->GetPointData());
   setPartitionFields(
     surfaceOutput->GetFieldData(), layout, frame, fidelity, energy, method, lockedTriangles);
+  vtkHTCoreAdapter::setField(
+    surfaceOutput->GetFieldData(), "PartitionLabellingSeconds", labellingSeconds);
+  vtkHTCoreAdapter::setField(surfaceOutput->GetFieldData(), "FlatSplitSeconds", splitSeconds);
   return 1;
 }
 

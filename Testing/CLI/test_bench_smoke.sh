@@ -12,8 +12,10 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 for key in ("vertices", "tetrahedra", "peak_rss_mb", "solver", "seconds"):
     assert key in r, key
-for stage in ("tetgen", "partition", "solve_u", "solve_v", "solve_w", "scale", "integrate", "harmonic_total"):
+for stage in ("tetgen", "partition", "partition_labelling", "partition_flat_split", "solve_u", "solve_v", "solve_w", "scale", "integrate", "harmonic_total"):
     assert stage in r["seconds"] and r["seconds"][stage]["min"] >= 0, stage
 assert r["vertices"] > 1000 and r["peak_rss_mb"] > 0
-print("bench smoke ok:", r["vertices"], "vertices")
+assert 0 < r["seconds"]["partition_labelling"]["min"] <= r["seconds"]["partition"]["min"] + 1e-3
+print("bench smoke ok:", r["vertices"], "vertices, partition", r["seconds"]["partition"]["min"], "s, tetgen",
+      r["seconds"]["tetgen"]["min"], "s")
 PY

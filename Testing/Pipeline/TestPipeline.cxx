@@ -137,7 +137,7 @@ class RealMesh : public ::testing::TestWithParam<std::string>
 {
 };
 
-TEST_P(RealMesh, ParameterizesOrNamesTheFailedLayoutRule)
+TEST_P(RealMesh, Parameterizes)
 {
   const std::string path = std::string(HT_SHARED_DATA_DIR) + "/" + GetParam() + ".obj";
   struct stat info;
@@ -147,22 +147,14 @@ TEST_P(RealMesh, ParameterizesOrNamesTheFailedLayoutRule)
   vtkSmartPointer<vtkDataObject> data = readMesh(path, error);
   ASSERT_NE(data, nullptr) << error;
   ParameterizeResult result;
-  if (!parameterize(asSurface(data), nullptr, {}, result, error))
-  {
-    // The simple partition may fail; then only with the layout rule named. Anything else
-    // (a valid layout that does not parameterize) is a failure.
-    EXPECT_NE(error.find("partition: The boundary partition is not a valid cube layout: "),
-      std::string::npos)
-      << error;
-    std::cout << GetParam() << ": no valid layout from the simple partition: " << error << "\n";
-    // The simple partition is known to give a valid layout on these (the partition issue
-    // turns the others green).
-    const bool mustParameterize =
-      GetParam() == "bunny" || GetParam() == "spot" || GetParam() == "mannequin";
-    EXPECT_FALSE(mustParameterize) << GetParam() << " must parameterize";
-    ::testing::Test::RecordProperty("layout_failure", error);
-    return;
-  }
+  // The automatic partition gives a valid cube layout on every real mesh with the default
+  // options (TestPartitionRealMeshes checks rotated copies too).
+  ASSERT_TRUE(parameterize(asSurface(data), nullptr, {}, result, error)) << error;
+  vtkFieldData* partition = result.patches->GetFieldData();
+  EXPECT_EQ(partition->GetArray("LayoutValid")->GetComponent(0, 0), 1.0);
+  std::cout << GetParam() << ": partition fidelity "
+            << partition->GetArray("PartitionFidelity")->GetComponent(0, 0) << ", "
+            << partition->GetArray("LayoutBorderEdges")->GetComponent(0, 0) << " border edges\n";
   checkParameterization(result, GetParam());
 }
 
