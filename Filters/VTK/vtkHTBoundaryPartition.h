@@ -17,7 +17,8 @@
  *   weighted mean of 1 - n . d), PartitionEnergy, PartitionMethod, PartitionFrame (9
  *   values, rows u, v, w), LockedTriangles, LayoutValid, LayoutRule_<rule> (1 per rule of
  *   the cube-layout check that holds), LayoutCorners, LayoutBorderEdges,
- *   PatchTriangles_<patch>, PatchArea_<patch>. Output 1 carries the same field data.
+ *   PatchTriangles_<patch>, PatchArea_<patch>, PartitionLabellingSeconds,
+ *   FlatSplitSeconds. Output 1 carries the same field data.
  * Output 1: the boundary surface (vtkPolyData) with the cell array "PatchId".
  *
  * The layout is checked (six disks, cube adjacency, opposite patches never touching,

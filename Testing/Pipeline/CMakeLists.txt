@@ -58,9 +58,9 @@ if (HT_PVPYTHON AND HT_XVFB_RUN)
       "${CMAKE_CURRENT_SOURCE_DIR}/../Python/test_morph_animation.py")
   add_test(NAME python.wrapped_module
     COMMAND "${HT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/../Python/test_wrapped_module.py")
-  add_test(NAME python.partition_frame
-    COMMAND "${HT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/../Python/test_partition_frame.py")
-  set_tests_properties(python.partition_frame PROPERTIES ENVIRONMENT "${ht_python_env}" LABELS python)
+  add_test(NAME python.partition_controls
+    COMMAND "${HT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/../Python/test_partition_controls.py")
+  set_tests_properties(python.partition_controls PROPERTIES ENVIRONMENT "${ht_python_env}" LABELS python)
   set_tests_properties(python.plugin_pipeline python.morph_animation python.wrapped_module PROPERTIES
     ENVIRONMENT "${ht_python_env}" LABELS python)
   # xvfb-run -a picks a free display racily: tests that start an X server run one at a time.

@@ -1,8 +1,11 @@
-"""pvpython: the Frame Rotation of HT Boundary Partition takes the angles of ParaView's Transform.
+"""pvpython: the user controls of HT Boundary Partition as a ParaView user sets them.
 
-An ellipsoid turned by a Transform with Rotate (a, b, c) and partitioned with Frame Rotation
-(a, b, c) gets the patch areas the unturned ellipsoid gets with World Axes; with World Axes
-the turned one does not. No rendering.
+- Frame Rotation takes the angles of ParaView's Transform: an ellipsoid turned by a Transform
+  with Rotate (a, b, c) and partitioned with Frame Rotation (a, b, c) gets the patch areas
+  the unturned ellipsoid gets with World Axes; with World Axes the turned one does not.
+- Locked labels made with Generate Ids and a Python Calculator (the workflow docs/filters.md
+  describes) reach the filter through the LabelledSurface input.
+No rendering.
 """
 import os
 import sys
@@ -47,7 +50,23 @@ if max(abs(a - b) for a, b in zip(reference, explicit)) > 1e-3 * total:
 if max(abs(a - b) for a, b in zip(reference, world)) < 2e-2 * total:
     failures.append(f"the world axes on the turned shape give the same areas: {world}")
 
+# Locks: Generate Ids, then a Python Calculator on cell data naming the picked cells.
+ids = GenerateIds(Input=ellipsoid)
+locks = PythonCalculator(Input=ids, ArrayAssociation="Cell Data", ArrayName="LockedPatchId",
+                         Expression="where(numpy.isin(CellIds, list(range(32))), 4, -1)")
+tets = HTTetrahedralize(Input=locks)
+partition = HTBoundaryPartition(Input=tets, LabelledSurface=locks)
+partition.Frame = "World Axes"
+partition.UpdatePipeline()
+fd = servermanager.Fetch(partition, idx=1).GetFieldData()
+locked = fd.GetArray("LockedTriangles")
+print("locked triangles:", locked.GetValue(0) if locked else None)
+if locked is None or locked.GetValue(0) != 32:
+    failures.append(f"expected 32 locked triangles, got {locked.GetValue(0) if locked else None}")
+if fd.GetArray("LayoutValid") is None or fd.GetArray("LayoutValid").GetValue(0) != 1:
+    failures.append("the locked partition is not valid")
+
 if failures:
     print("FAILED:\n  " + "\n  ".join(failures))
     sys.exit(1)
-print("partition frame rotation ok")
+print("partition controls ok")
