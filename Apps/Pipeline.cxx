@@ -2,6 +2,7 @@
 
 #include "CubeLayout.h"
 #include "JsonWriter.h"
+#include "ProgressLine.h"
 #include "vtkHTBoundaryPartition.h"
 #include "vtkHTCuboidMap.h"
 #include "vtkHTHarmonicForms.h"
@@ -86,6 +87,8 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
   if (!mesh)
   {
     messages.watch(tetrahedralize);
+    if (options.progress)
+      options.progress->watch(tetrahedralize, "tetrahedralize");
     tetrahedralize->SetInputData(surface);
     tetrahedralize->SetTargetVertices(int(options.targetVertices));
     tetrahedralize->SetMaxVolume(options.maxVolume);
@@ -114,6 +117,8 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
   }
   vtkNew<vtkHTBoundaryPartition> partition;
   messages.watch(partition);
+  if (options.progress)
+    options.progress->watch(partition, "partition");
   partition->SetInputData(0, mesh);
   partition->SetFrame(options.frame);
   partition->SetFrameRotation(const_cast<double*>(options.frameRotation));
@@ -138,6 +143,8 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
 
   vtkNew<vtkHTHarmonicForms> forms;
   messages.watch(forms);
+  if (options.progress)
+    options.progress->watch(forms, "harmonic forms");
   forms->SetInputConnection(partition->GetOutputPort(0));
   start = std::chrono::steady_clock::now();
   forms->Update();
@@ -147,6 +154,8 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
 
   vtkNew<vtkHTCuboidMap> cuboid;
   messages.watch(cuboid);
+  if (options.progress)
+    options.progress->watch(cuboid, "cuboid map");
   cuboid->SetInputConnection(forms->GetOutputPort());
   cuboid->SetEnforceBijectivity(options.enforceBijectivity);
   start = std::chrono::steady_clock::now();
@@ -196,6 +205,14 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("mips_mean_before_repair", field(f, "MeanMIPSBeforeRepair"));
   json.value("mips_max_before_repair", field(f, "MaxMIPSBeforeRepair"));
   json.value("min_jacobian_before_repair", field(f, "MinJacobianBeforeRepair"));
+  json.value("repair_applied", field(f, "RepairApplied") != 0);
+  json.value("bijective", field(f, "Bijective") != 0);
+  json.value("outside_cuboid_before_repair", (long long)field(f, "OutsideBeforeRepair"));
+  json.value("outside_cuboid", (long long)field(f, "OutsideCuboid"));
+  json.value("folded_boundary_before_repair", (long long)field(f, "FoldedBoundaryBeforeRepair"));
+  json.value("folded_boundary_after_repair", (long long)field(f, "FoldedBoundaryAfterRepair"));
+  json.value("borders_repaired", (long long)field(f, "BordersRepaired"));
+  json.value("repair_iterations", (long long)field(f, "RepairIterations"));
   json.value("flat_tetrahedra", (long long)field(f, "FlatTetrahedra"));
   json.value("flat_by_construction", (long long)field(f, "FlatByConstruction"));
   json.value("flat_elements_before_split", (long long)field(f, "FlatElementsBefore"));

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+class ProgressLine;
 class vtkPolyData;
 class vtkUnstructuredGrid;
 
@@ -27,6 +28,7 @@ struct ParameterizeOptions
   vtkSmartPointer<vtkPolyData> labels;  // a surface with a PatchId cell array, or null
   vtkSmartPointer<vtkPolyData> lockedLabels; // a surface with a LockedPatchId cell array
                                              // (-1 free, 0..5 locked), or null
+  ProgressLine* progress = nullptr;     // the CLI's progress display, or null
 };
 
 struct ParameterizeResult

@@ -6,6 +6,7 @@
 #include "FlatElements.h"
 #include "PartitionMesh.h"
 #include "vtkHTCoreAdapter.h"
+#include "vtkHTParallel.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -195,10 +196,14 @@ void setPartitionFields(vtkFieldData* fields, const ht::CubeLayoutReport& layout
 int vtkHTBoundaryPartition::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
-  vtkPolyData* labelled = vtkPolyData::GetData(inputVector[1]);
+  const vtkSmartPointer<vtkUnstructuredGrid> input =
+    vtkHTParallel::gatherOnRoot(vtkUnstructuredGrid::GetData(inputVector[0]));
+  const vtkSmartPointer<vtkPolyData> labelled =
+    vtkHTParallel::gatherOnRoot(vtkPolyData::GetData(inputVector[1]));
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkPolyData* surfaceOutput = vtkPolyData::GetData(outputVector, 1);
+  if (!vtkHTParallel::isRoot())
+    return 1;
   if (!input || input->GetNumberOfCells() == 0)
   {
     vtkWarningMacro("Empty input mesh: nothing to partition.");
@@ -219,7 +224,11 @@ int vtkHTBoundaryPartition::RequestData(
                   << " faces are shared by more than two tets.");
     return 0;
   }
-  this->UpdateProgress(0.2);
+  if (!vtkHTCoreAdapter::reportStage(this, 0.2, "partition"))
+  {
+    vtkErrorMacro("Cancelled before the partition; the output is empty.");
+    return 0;
+  }
   const auto labellingStart = std::chrono::steady_clock::now();
 
   if (this->Frame == Rotation &&
@@ -293,7 +302,11 @@ int vtkHTBoundaryPartition::RequestData(
   const double fidelity = ht::partitionFidelity(boundary.surface, frame, labels);
   const double labellingSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - labellingStart).count();
-  this->UpdateProgress(0.8);
+  if (!vtkHTCoreAdapter::reportStage(this, 0.6, "flat elements"))
+  {
+    vtkErrorMacro("Cancelled before splitting the flat elements; the output is empty.");
+    return 0;
+  }
   const auto splitStart = std::chrono::steady_clock::now();
 
   std::vector<unsigned char> masks = ht::patchVertexMasks(boundary.surface, labels);
@@ -362,6 +375,7 @@ int vtkHTBoundaryPartition::RequestData(
   vtkHTCoreAdapter::setField(
     surfaceOutput->GetFieldData(), "PartitionLabellingSeconds", labellingSeconds);
   vtkHTCoreAdapter::setField(surfaceOutput->GetFieldData(), "FlatSplitSeconds", splitSeconds);
+  this->UpdateProgress(1.0);
   return 1;
 }
 

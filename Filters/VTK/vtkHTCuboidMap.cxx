@@ -1,8 +1,9 @@
 #include "vtkHTCuboidMap.h"
 
 #include "CuboidMap.h"
-#include "Untangle.h"
+#include "Bijectivity.h"
 #include "vtkHTCoreAdapter.h"
+#include "vtkHTParallel.h"
 
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
@@ -43,9 +44,12 @@ bool readForms(vtkUnstructuredGrid* input, ht::HarmonicForms& forms, std::vector
 int vtkHTCuboidMap::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  const vtkSmartPointer<vtkUnstructuredGrid> input =
+    vtkHTParallel::gatherOnRoot(vtkUnstructuredGrid::GetData(inputVector[0]));
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkUnstructuredGrid* parameterOutput = vtkUnstructuredGrid::GetData(outputVector, 1);
+  if (!vtkHTParallel::isRoot())
+    return 1;
   if (!input || input->GetNumberOfCells() == 0)
   {
     vtkWarningMacro("Empty input mesh: nothing to integrate.");
@@ -62,18 +66,22 @@ int vtkHTCuboidMap::RequestData(
   options.baseVertex = int(this->BaseVertex);
   ht::CuboidMap map;
   if (ok)
-    ok = ht::integrateToCuboid(mesh, masks, forms, options, map, vtkHTCoreAdapter::progressOf(this));
+    ok = ht::integrateToCuboid(mesh, masks, forms, options, map,
+      vtkHTCoreAdapter::progressOf(this, 0.0, this->EnforceBijectivity ? 0.3 : 0.9));
   if (!ok)
   {
     vtkErrorMacro(<< "Cuboid map: " << ok.message);
     return 0;
   }
   const ht::MapQuality before = map.quality;
-  ht::UntangleReport repair;
-  if (this->EnforceBijectivity && (before.inverted > 0 || before.flatImage > 0))
+  ht::BijectivityReport repair;
+  const bool repaired =
+    this->EnforceBijectivity && (before.inverted > 0 || before.flatImage > before.flatByConstruction ||
+                                  ht::countOutsideCuboid(map.parameter, map.scales) > 0);
+  if (repaired)
   {
-    ok = ht::untangleParameterization(mesh, masks, map.scales, map.parameter, repair, {},
-      vtkHTCoreAdapter::progressOf(this, 0.6, 0.95));
+    ok = ht::repairBijectivity(mesh, masks, map.scales, map.parameter, repair, {},
+      vtkHTCoreAdapter::progressOf(this, 0.3, 0.9));
     if (!ok)
     {
       vtkErrorMacro(<< "Cuboid map, bijectivity repair: " << ok.message);
@@ -86,11 +94,17 @@ int vtkHTCuboidMap::RequestData(
       map.range[size_t(k)] = { coordinate[k]->minCoeff(), coordinate[k]->maxCoeff() };
     }
     map.quality = ht::measureMapQuality(mesh, map.parameter, &masks, &map.orientation, &map.jacobian);
-    if (map.quality.inverted > 0)
+    if (!repair.bijective)
       vtkWarningMacro(<< "The bijectivity repair left " << map.quality.inverted << " of "
-                      << map.quality.tets << " tetrahedra inverted (" << before.inverted << " before).");
+                      << map.quality.tets << " tetrahedra inverted (" << before.inverted
+                      << " before) and " << repair.outsideAfter << " vertices outside the cuboid.");
   }
 
+  if (!vtkHTCoreAdapter::reportStage(this, 0.9, "output arrays"))
+  {
+    vtkErrorMacro("Cancelled after the integration; the output is empty.");
+    return 0;
+  }
   output->ShallowCopy(input);
   const vtkIdType n = output->GetNumberOfPoints();
   vtkHTCoreAdapter::addPointArray(output, "u", map.u.data(), n);
@@ -142,8 +156,18 @@ int vtkHTCuboidMap::RequestData(
   vtkHTCoreAdapter::setField(fields, "MeanMIPSBeforeRepair", before.meanMips);
   vtkHTCoreAdapter::setField(fields, "MaxMIPSBeforeRepair", before.maxMips);
   vtkHTCoreAdapter::setField(fields, "MinJacobianBeforeRepair", before.minJacobian);
+  vtkHTCoreAdapter::setField(fields, "RepairApplied", double(repaired));
   vtkHTCoreAdapter::setField(fields, "RepairSeconds", repair.seconds);
-  vtkHTCoreAdapter::setField(fields, "RepairIterations", double(repair.outerIterations));
+  vtkHTCoreAdapter::setField(fields, "RepairIterations", double(repair.interior.outerIterations));
+  vtkHTCoreAdapter::setField(fields, "OutsideBeforeRepair", double(repaired ? repair.outsideBefore
+                                                                             : ht::countOutsideCuboid(map.parameter, map.scales)));
+  vtkHTCoreAdapter::setField(fields, "OutsideCuboid", double(ht::countOutsideCuboid(map.parameter, map.scales)));
+  vtkHTCoreAdapter::setField(fields, "FoldedBoundaryBeforeRepair", double(repair.boundary.foldedBefore));
+  vtkHTCoreAdapter::setField(fields, "FoldedBoundaryAfterRepair", double(repair.boundary.foldedAfter));
+  vtkHTCoreAdapter::setField(fields, "BordersRepaired", double(repair.boundary.bordersRepaired));
+  vtkHTCoreAdapter::setField(fields, "Bijective", double(map.quality.inverted == 0 &&
+                                       map.quality.flatImage == map.quality.flatByConstruction &&
+                                       ht::countOutsideCuboid(map.parameter, map.scales) == 0));
   vtkHTCoreAdapter::setField(fields, "ScaleSeconds", map.scaleSeconds);
   vtkHTCoreAdapter::setField(fields, "IntegrateSeconds", map.integrateSeconds);
   const char* names[3] = { "u", "v", "w" };
@@ -163,6 +187,7 @@ int vtkHTCuboidMap::RequestData(
   for (vtkIdType i = 0; i < n; ++i)
     parameterPoints->SetPoint(i, &map.parameter(i, 0));
   parameterOutput->SetPoints(parameterPoints);
+  this->UpdateProgress(1.0);
   return 1;
 }
 
