@@ -1,7 +1,10 @@
 #include "Bijectivity.h"
 
+#include "CotangentStiffness.h"
+#include "HarmonicSolve.h"
+#include "TetGeometry.h"
+
 #include <chrono>
-#include <cstdlib>
 
 namespace ht
 {
@@ -11,15 +14,6 @@ UntangleOptions BijectivityOptions::defaultInteriorUntangleOptions()
   options.holdBoundaryInVolume = true;
   options.boundaryWeight = 0; // the boundary is held: no boundary terms
   options.regionRings = 2;
-  // TEMP experiment knobs
-  if (const char* v = std::getenv("HTX_INNER")) options.maxInnerIterations = std::atoi(v);
-  if (const char* v = std::getenv("HTX_OUTER")) options.maxOuterIterations = std::atoi(v);
-  if (const char* v = std::getenv("HTX_RINGS")) options.regionRings = std::atoi(v);
-  if (const char* v = std::getenv("HTX_STALL")) options.maxStalledIterations = std::atoi(v);
-  if (const char* v = std::getenv("HTX_GROW")) options.stallIterations = std::atoi(v);
-  if (const char* v = std::getenv("HTX_LAMBDA")) options.lambda = std::atof(v);
-  if (const char* v = std::getenv("HTX_CHI")) options.initialChi = std::atof(v);
-  if (const char* v = std::getenv("HTX_SIGMA")) options.minimumSigma = std::atof(v);
   return options;
 }
 
@@ -59,14 +53,65 @@ Status repairBijectivity(const TetMesh& mesh, const std::vector<unsigned char>& 
     return ok;
   if (!reportProgress(progress, 0.1, "bijectivity: interior"))
     return Status::failure("cancelled");
-  const ProgressCallback inner = [&](double fraction, const char* stage) {
-    return reportProgress(progress, 0.1 + 0.9 * fraction, stage);
+  // The interior follows the boundary's changes: the displacement of the boundary,
+  // extended harmonically (the cotangent stiffness, boundary held), is added to the
+  // interior. The harmonic map satisfies K x = 0 on interior rows, so this is the
+  // Dirichlet solve for the new boundary.
+  if (report.boundary.movedVertices > 0 && options.followBoundary)
+  {
+    const SparseMatrix K = cotangentStiffness(mesh, computeTetGeometry(mesh));
+    std::vector<char> fixed(masks.size());
+    for (size_t i = 0; i < masks.size(); ++i)
+      fixed[i] = masks[i] != 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      Eigen::VectorXd displacement = x.col(k) - parameter.col(k), extended;
+      ok = solveDirichlet(K, fixed, displacement, Eigen::VectorXd(), extended);
+      if (!ok)
+        return Status::failure("bijectivity repair, interior update: " + ok.message);
+      for (size_t i = 0; i < masks.size(); ++i)
+        if (!fixed[i])
+          x(Eigen::Index(i), k) += extended[Eigen::Index(i)];
+    }
+  }
+
+  // Interior: vertex by vertex first (fast, local); what stays tangled goes to the
+  // elliptic untangling of its neighbourhood, then vertex by vertex again.
+  std::vector<char> movable(masks.size());
+  for (size_t i = 0; i < masks.size(); ++i)
+    movable[i] = masks[i] == 0;
+  const auto stage = [&](double from, double to) {
+    return ProgressCallback([&progress, from, to](double fraction, const char* name) {
+      return reportProgress(progress, from + (to - from) * fraction, name);
+    });
   };
-  ok = untangleParameterization(mesh, masks, scales, x, report.interior, options.untangle, inner);
+  ok = untangleLocally(mesh, movable, x, report.local, options.local, stage(0.1, 0.4));
   if (!ok)
     return ok;
-  parameter = x;
-  const MapQuality q = measureMapQuality(mesh, parameter, &masks);
+  report.localSeconds = report.local.seconds;
+  if (report.local.badAfter > report.local.unmovable && options.globalFallback)
+  {
+    ok = untangleParameterization(mesh, masks, scales, x, report.interior, options.untangle,
+      stage(0.4, 0.9));
+    if (!ok)
+      return ok;
+    LocalUntangleReport again;
+    ok = untangleLocally(mesh, movable, x, again, options.local, stage(0.9, 1.0));
+    if (!ok)
+      return ok;
+    report.local.sweeps += again.sweeps;
+    report.local.moves += again.moves;
+    report.local.badAfter = again.badAfter;
+    report.local.unmovable = again.unmovable;
+    report.localSeconds += again.seconds;
+  }
+  // Kept only when it is better: fewer inverted tets plus vertices outside the cuboid.
+  const MapQuality repaired = measureMapQuality(mesh, x, &masks);
+  report.kept = repaired.inverted + countOutsideCuboid(x, scales) <
+    report.invertedBefore + report.outsideBefore;
+  if (report.kept)
+    parameter = x;
+  const MapQuality q = report.kept ? repaired : measureMapQuality(mesh, parameter, &masks);
   report.invertedAfter = q.inverted;
   report.flatAfter = q.flatImage - q.flatByConstruction;
   report.meanMipsAfter = q.meanMips;

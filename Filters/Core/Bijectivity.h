@@ -1,13 +1,15 @@
 // The bijectivity repair of the cuboid map (docs/decisions.md, "Bijectivity repair"):
 //   1. the boundary is made one to one onto the cuboid's surface (BoundaryEmbedding.h):
 //      borders monotone along the cuboid edges, each patch one to one onto its face;
-//   2. the interior is untangled against the held boundary (Untangle.h: Garanzha et al.'s
-//      elliptic untangling, the tangled regions first, grown when stuck).
+//   2. the interior is untangled against the held boundary: vertex by vertex
+//      (LocalUntangle.h), then, where that stays stuck, by Garanzha et al.'s elliptic
+//      untangling of the neighbourhood (Untangle.h), then vertex by vertex again.
 // When both succeed every tet is positively oriented (exact predicate) and, the boundary
 // being one to one onto the cuboid's surface, every vertex lies in the closed cuboid.
 #pragma once
 
 #include "BoundaryEmbedding.h"
+#include "LocalUntangle.h"
 #include "MapQuality.h"
 #include "Untangle.h"
 
@@ -15,6 +17,12 @@ namespace ht
 {
 struct BijectivityOptions
 {
+  bool followBoundary = true; // move the interior with the boundary's changes (harmonically)
+  LocalUntangleOptions local;
+  // The elliptic untangling (Untangle.h) where the local one stays stuck. Off: from the
+  // local result on bunny it ran 40 outer iterations (52 s) and ended with more tangled
+  // tets than it started with (510 vs 263), so its best was the input.
+  bool globalFallback = false;
   UntangleOptions untangle = defaultInteriorUntangleOptions();
   static UntangleOptions defaultInteriorUntangleOptions();
 };
@@ -22,12 +30,15 @@ struct BijectivityOptions
 struct BijectivityReport
 {
   BoundaryEmbeddingReport boundary;
-  UntangleReport interior;
+  LocalUntangleReport local; // vertex by vertex (both rounds)
+  UntangleReport interior;   // the elliptic untangling, when it ran
+  double localSeconds = 0;
   int invertedBefore = 0, invertedAfter = 0; // exact predicate; flat-by-construction excluded
   int flatBefore = 0, flatAfter = 0;
   int outsideBefore = 0, outsideAfter = 0;   // vertices outside the closed cuboid
   double meanMipsBefore = 0, meanMipsAfter = 0, maxMipsBefore = 0, maxMipsAfter = 0;
   double minJacobianBefore = 0, minJacobianAfter = 0;
+  bool kept = false;      // the repaired map had fewer inverted + outside: it replaced the input
   bool bijective = false; // invertedAfter == 0 && flatAfter == 0 && outsideAfter == 0
   double seconds = 0;
 };
@@ -36,8 +47,9 @@ struct BijectivityReport
 int countOutsideCuboid(const Points& parameter, const Eigen::Vector3d& scales);
 
 // mesh, masks, scales as for untangleParameterization; parameter is repaired in place.
-// A map that stays tangled is not a failure: report.bijective is false and the result
-// has the fewest inverted tets the interior stage saw. Fails on malformed input, a layout
+// A map that stays tangled is not a failure: report.bijective is false. The repaired
+// positions replace parameter only when they have fewer inverted tets plus vertices
+// outside the cuboid than the input (report.kept); otherwise parameter is unchanged. Fails on malformed input, a layout
 // the boundary stage cannot work with, or cancellation.
 Status repairBijectivity(const TetMesh& mesh, const std::vector<unsigned char>& masks,
   const Eigen::Vector3d& scales, Points& parameter, BijectivityReport& report,

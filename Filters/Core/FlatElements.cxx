@@ -329,7 +329,7 @@ ForcedFoldCounts countForcedFolds(const Tets& tets, const std::vector<unsigned c
   std::vector<Face> faces;
   ForcedFoldCounts counts;
   findForcedFolds(toTets(tets), masks, BoundaryIndex(toFaces(boundaryTriangles)),
-    patchOfTriangle, edges, faces, counts);
+    patchOfTriangle, edges, faces, counts, true);
   return counts;
 }
 

@@ -252,9 +252,40 @@ TEST(FlatElements, CubeWithFaceLabelsHasNone)
   Labelled c = labelled(cube, boxLabels(cube));
   EXPECT_EQ(ht::countFlatByConstruction(c.mesh.tets, c.masks).total(), 0);
   EXPECT_EQ(ht::countForcedFolds(c.mesh.tets, c.masks, c.triangles, c.labels).total(), 0);
+  // The only splits are the interior chords (interior edges joining two boundary
+  // vertices of different patches: the cube grid's diagonals near its edges).
+  const int chords = ht::countForcedFolds(c.mesh.tets, c.masks, c.triangles, c.labels).interiorChords;
   const ht::FlatElementReport report = splitAndCheck(c);
-  EXPECT_EQ(report.newVertices, 0);
-  EXPECT_EQ(c.mesh.tets, cube.tets);
+  EXPECT_EQ(report.interiorChordSplits, report.newVertices);
+  EXPECT_EQ(report.interiorEdgeSplits + report.borderChordSplits + report.interiorFaceSplits +
+      report.boundaryFaceSplits + report.centroidSplits, 0);
+  EXPECT_GT(chords, 0);
+  EXPECT_EQ(report.newVertices, chords);
+  // Without the chord splits the cube is left as it is.
+  Labelled d = labelled(cube, boxLabels(cube));
+  ht::FlatElementOptions noChords;
+  noChords.splitInteriorChords = false;
+  ht::FlatElementReport plain;
+  ASSERT_TRUE(ht::splitFlatByConstruction(d.mesh, d.masks, d.triangles, d.labels, plain, nullptr, noChords).ok);
+  EXPECT_EQ(plain.newVertices, 0);
+  EXPECT_EQ(d.mesh.tets, cube.tets);
+}
+
+TEST(FlatElements, AfterTheSplitEveryTetHasAnInteriorVertex)
+{
+  const ht::TetMesh cube = ht::testing::unitCubeTets(3);
+  Labelled c = labelled(cube, boxLabels(cube));
+  splitAndCheck(c);
+  int allOnBoundary = 0;
+  for (Eigen::Index t = 0; t < c.mesh.tets.rows(); ++t)
+  {
+    bool boundary = true;
+    for (int k = 0; k < 4; ++k)
+      boundary = boundary && c.masks[size_t(c.mesh.tets(t, k))] != 0;
+    allOnBoundary += boundary;
+  }
+  EXPECT_EQ(allOnBoundary, 0);
+  EXPECT_EQ(ht::countForcedFolds(c.mesh.tets, c.masks, c.triangles, c.labels).interiorChords, 0);
 }
 
 TEST(FlatElements, BallMeshKeepsItsInvariants)

@@ -1,0 +1,283 @@
+#include "LocalUntangle.h"
+
+#include "MapQuality.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace ht
+{
+namespace
+{
+// The affine det J of one tet around the moving vertex: d(delta) = b + a . delta.
+struct Affine
+{
+  Eigen::Vector3d a;
+  double b;
+};
+
+class StarOptimizer
+{
+public:
+  StarOptimizer(const TetMesh& source, Points& x, const std::vector<int>& start,
+    const std::vector<int>& incident, const std::vector<double>& volumes)
+    : source_(source)
+    , x_(x)
+    , start_(start)
+    , incident_(incident)
+    , volumes_(volumes)
+  {
+  }
+
+  // Exact count of non-positive tets around vertex i.
+  int badAround(int i) const
+  {
+    int bad = 0;
+    for (int k = start_[size_t(i)]; k < start_[size_t(i) + 1]; ++k)
+      bad += !positive(incident_[size_t(k)]);
+    return bad;
+  }
+
+  bool positive(int t) const
+  {
+    const auto& tet = source_.tets.row(t);
+    return orientation3d(&x_(tet[0], 0), &x_(tet[1], 0), &x_(tet[2], 0), &x_(tet[3], 0)) > 0;
+  }
+
+  // Moves vertex i to the minimizer of the penalty of its tets at target tau (a convex
+  // problem); returns whether it moved. The global penalty never increases.
+  bool optimize(int i, double tau, double& worst)
+  {
+    forms_.clear();
+    for (int k = start_[size_t(i)]; k < start_[size_t(i) + 1]; ++k)
+      forms_.push_back(affine(incident_[size_t(k)], i));
+    double current = std::numeric_limits<double>::infinity();
+    for (const Affine& f : forms_)
+      current = std::min(current, f.b);
+    worst = current;
+    if (current >= tau)
+      return false;
+    const Eigen::Vector3d delta = minimizePenalty(tau);
+    if (delta.isZero() || !delta.allFinite())
+      return false;
+    double moved = std::numeric_limits<double>::infinity();
+    for (const Affine& f : forms_)
+      moved = std::min(moved, f.b + f.a.dot(delta));
+    x_.row(i) += delta.transpose();
+    worst = moved;
+    return true;
+  }
+
+private:
+  // det J of tet t as an affine function of the displacement of its vertex i.
+  Affine affine(int t, int i) const
+  {
+    const auto& tet = source_.tets.row(t);
+    int k = 0;
+    while (tet[k] != i)
+      ++k;
+    // Even permutations of (0 1 2 3) that bring vertex k first; the gradient of the
+    // volume (p1 - p0) . ((p2 - p0) x (p3 - p0)) / 6 with respect to p0 is
+    // -((p2 - p1) x (p3 - p1)) / 6.
+    static const int order[4][4] = { { 0, 1, 2, 3 }, { 1, 0, 3, 2 }, { 2, 3, 0, 1 }, { 3, 2, 1, 0 } };
+    const Eigen::Vector3d p0 = x_.row(tet[order[k][0]]).transpose();
+    const Eigen::Vector3d p1 = x_.row(tet[order[k][1]]).transpose();
+    const Eigen::Vector3d p2 = x_.row(tet[order[k][2]]).transpose();
+    const Eigen::Vector3d p3 = x_.row(tet[order[k][3]]).transpose();
+    const double volume = (p1 - p0).dot((p2 - p0).cross(p3 - p0)) / 6.0;
+    const Eigen::Vector3d gradient = -(p2 - p1).cross(p3 - p1) / 6.0;
+    const double v = volumes_[size_t(t)];
+    return { gradient / v, volume / v };
+  }
+
+  // Active-set Newton iteration on Q_tau(delta) = sum max(0, tau - d(delta))^2.
+  Eigen::Vector3d minimizePenalty(double tau) const
+  {
+    Eigen::Vector3d delta = Eigen::Vector3d::Zero();
+    const auto penalty = [&](const Eigen::Vector3d& d) {
+      double q = 0;
+      for (const Affine& f : forms_)
+      {
+        const double r = tau - f.b - f.a.dot(d);
+        if (r > 0)
+          q += r * r;
+      }
+      return q;
+    };
+    double q = penalty(delta);
+    for (int iteration = 0; iteration < 30 && q > 0; ++iteration)
+    {
+      Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d g = Eigen::Vector3d::Zero();
+      for (const Affine& f : forms_)
+      {
+        const double r = tau - f.b - f.a.dot(delta);
+        if (r > 0)
+        {
+          H += f.a * f.a.transpose();
+          g -= r * f.a;
+        }
+      }
+      // Fewer than three independent active gradients leave H singular: a small
+      // multiple of its trace keeps the step finite.
+      H.diagonal().array() += 1e-9 * H.trace() + 1e-300;
+      const Eigen::Vector3d step = -H.ldlt().solve(g);
+      double alpha = 1;
+      bool improved = false;
+      for (int halving = 0; halving < 30; ++halving, alpha *= 0.5)
+      {
+        const double next = penalty(delta + alpha * step);
+        if (next < q)
+        {
+          delta += alpha * step;
+          improved = q - next > 1e-14 * q;
+          q = next;
+          break;
+        }
+      }
+      if (!improved)
+        break;
+    }
+    return delta;
+  }
+
+  const TetMesh& source_;
+  Points& x_;
+  const std::vector<int>& start_;
+  const std::vector<int>& incident_;
+  const std::vector<double>& volumes_;
+  std::vector<Affine> forms_;
+};
+}
+
+Status untangleLocally(const TetMesh& source, const std::vector<char>& movable,
+  Points& parameter, LocalUntangleReport& report, const LocalUntangleOptions& options,
+  const ProgressCallback& progress)
+{
+  const auto start = std::chrono::steady_clock::now();
+  report = {};
+  const Eigen::Index n = source.points.rows(), nt = source.tets.rows();
+  if (Eigen::Index(movable.size()) != n || parameter.rows() != n)
+    return Status::failure("the movable flags or parameter positions do not match the mesh");
+  for (Eigen::Index t = 0; t < nt; ++t)
+    for (int k = 0; k < 4; ++k)
+      if (source.tets(t, k) < 0 || source.tets(t, k) >= n)
+        return Status::failure("tet " + std::to_string(t) + " has a vertex index out of range");
+
+  std::vector<int> first(static_cast<size_t>(n) + 1, 0);
+  for (Eigen::Index t = 0; t < nt; ++t)
+    for (int k = 0; k < 4; ++k)
+      ++first[size_t(source.tets(t, k)) + 1];
+  for (Eigen::Index i = 0; i < n; ++i)
+    first[size_t(i) + 1] += first[size_t(i)];
+  std::vector<int> incident(size_t(first.back()));
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (Eigen::Index t = 0; t < nt; ++t)
+      for (int k = 0; k < 4; ++k)
+        incident[size_t(fill[size_t(source.tets(t, k))]++)] = int(t);
+  }
+  std::vector<double> volumes(static_cast<size_t>(nt));
+  for (Eigen::Index t = 0; t < nt; ++t)
+  {
+    const auto& tet = source.tets.row(t);
+    const Eigen::Vector3d p0 = source.points.row(tet[0]).transpose();
+    volumes[size_t(t)] = std::max(std::abs((source.points.row(tet[1]).transpose() - p0)
+                                             .dot((source.points.row(tet[2]).transpose() - p0)
+                                                    .cross(source.points.row(tet[3]).transpose() - p0))) /
+                                    6.0,
+      1e-300);
+  }
+
+  Points x = parameter;
+  StarOptimizer optimizer(source, x, first, incident, volumes);
+  const auto badTets = [&]() {
+    std::vector<int> bad;
+    for (Eigen::Index t = 0; t < nt; ++t)
+      if (!optimizer.positive(int(t)))
+        bad.push_back(int(t));
+    return bad;
+  };
+  std::vector<int> bad = badTets();
+  report.badBefore = int(bad.size());
+  int best = report.badBefore, stalled = 0, rings = 0, level = 0;
+  std::vector<char> queued(static_cast<size_t>(n), 0);
+  double minJ = std::numeric_limits<double>::infinity();
+  for (int sweep = 0; sweep < options.maxSweeps && !bad.empty(); ++sweep)
+  {
+    if (!reportProgress(progress, double(sweep) / options.maxSweeps, "untangle locally"))
+      return Status::failure("cancelled");
+    // The movable vertices of the tets below the target, grown by `rings` rings.
+    std::vector<int> queue;
+    std::fill(queued.begin(), queued.end(), 0);
+    for (int t : bad)
+      for (int k = 0; k < 4; ++k)
+      {
+        const int i = source.tets(t, k);
+        if (!queued[size_t(i)])
+        {
+          queued[size_t(i)] = 1;
+          queue.push_back(i);
+        }
+      }
+    for (int ring = 0; ring < rings; ++ring)
+    {
+      const size_t size = queue.size();
+      for (size_t q = 0; q < size; ++q)
+        for (int k = first[size_t(queue[q])]; k < first[size_t(queue[q]) + 1]; ++k)
+          for (int c = 0; c < 4; ++c)
+          {
+            const int j = source.tets(incident[size_t(k)], c);
+            if (!queued[size_t(j)])
+            {
+              queued[size_t(j)] = 1;
+              queue.push_back(j);
+            }
+          }
+    }
+    for (int i : queue)
+    {
+      if (!movable[size_t(i)])
+        continue;
+      double worst = 0;
+      report.moves += optimizer.optimize(i, options.targets[size_t(level)], worst);
+      minJ = std::min(minJ, worst);
+    }
+    ++report.sweeps;
+    bad = badTets();
+    if (int(bad.size()) < best)
+    {
+      best = int(bad.size());
+      stalled = 0;
+    }
+    else if (++stalled >= options.stallSweeps)
+    {
+      // Stuck at this target: an easier one, then more vertices.
+      if (level + 1 < int(options.targets.size()))
+        ++level;
+      else if (rings < options.maxRings)
+        ++rings;
+      else
+        break;
+      stalled = 0;
+    }
+  }
+  report.rings = rings;
+  report.badAfter = int(bad.size());
+  for (int t : bad)
+  {
+    bool fixed = true;
+    for (int k = 0; k < 4; ++k)
+      fixed = fixed && !movable[size_t(source.tets(t, k))];
+    report.unmovable += fixed;
+  }
+  report.minJacobianAfter = minJ;
+  parameter = x;
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return Status::success();
+}
+}
