@@ -18,6 +18,7 @@ struct Affine
 {
   Eigen::Vector3d a;
   double b;
+  double tau = 0; // this tet's target
 };
 
 class StarOptimizer
@@ -48,26 +49,60 @@ public:
     return orientation3d(&x_(tet[0], 0), &x_(tet[1], 0), &x_(tet[2], 0), &x_(tet[3], 0)) > 0;
   }
 
-  // Moves vertex i to the minimizer of the penalty of its tets at target tau (a convex
-  // problem); returns whether it moved. The global penalty never increases.
-  bool optimize(int i, double tau, double& worst)
+  // Moves vertex i to the minimizer of the penalty of its tets (a convex problem);
+  // returns whether it moved.
+  //   focused: only a vertex with a non-positive tet moves; its non-positive tets aim at
+  //     tau times the mean det J of its positive ones, and a positive tet at no more
+  //     than half its current det J, so the move repairs without inflating the others
+  //     (the harmonic map compresses some regions a thousandfold).
+  //   otherwise: every tet aims at tau (absolute det J); vertices around the tangles move
+  //     too, making room.
+  bool optimize(int i, double tau, bool focused, double& worst)
   {
     forms_.clear();
     for (int k = start_[size_t(i)]; k < start_[size_t(i) + 1]; ++k)
       forms_.push_back(affine(incident_[size_t(k)], i));
-    double current = std::numeric_limits<double>::infinity();
+    double current = std::numeric_limits<double>::infinity(), positiveSum = 0;
+    int positives = 0;
     for (const Affine& f : forms_)
+    {
       current = std::min(current, f.b);
+      if (f.b > 0)
+      {
+        positiveSum += f.b;
+        ++positives;
+      }
+    }
     worst = current;
-    if (current >= tau)
-      return false;
-    const Eigen::Vector3d delta = minimizePenalty(tau);
+    if (focused)
+    {
+      if (current > 0 && badAround(i) == 0)
+        return false;
+      const double target = tau * (positives > 0 ? positiveSum / positives : 1.0);
+      for (Affine& f : forms_)
+        f.tau = f.b > 0 ? std::min(target, 0.5 * f.b) : target;
+    }
+    else
+    {
+      if (current >= tau)
+        return false;
+      for (Affine& f : forms_)
+        f.tau = tau;
+    }
+    const int badBefore = focused ? badAround(i) : 0;
+    const Eigen::Vector3d delta = minimizePenalty();
     if (delta.isZero() || !delta.allFinite())
       return false;
     double moved = std::numeric_limits<double>::infinity();
     for (const Affine& f : forms_)
       moved = std::min(moved, f.b + f.a.dot(delta));
+    const Eigen::RowVector3d old = x_.row(i);
     x_.row(i) += delta.transpose();
+    if (focused && badAround(i) >= badBefore)
+    {
+      x_.row(i) = old;
+      return false;
+    }
     worst = moved;
     return true;
   }
@@ -95,14 +130,14 @@ private:
   }
 
   // Active-set Newton iteration on Q_tau(delta) = sum max(0, tau - d(delta))^2.
-  Eigen::Vector3d minimizePenalty(double tau) const
+  Eigen::Vector3d minimizePenalty() const
   {
     Eigen::Vector3d delta = Eigen::Vector3d::Zero();
     const auto penalty = [&](const Eigen::Vector3d& d) {
       double q = 0;
       for (const Affine& f : forms_)
       {
-        const double r = tau - f.b - f.a.dot(d);
+        const double r = f.tau - f.b - f.a.dot(d);
         if (r > 0)
           q += r * r;
       }
@@ -115,7 +150,7 @@ private:
       Eigen::Vector3d g = Eigen::Vector3d::Zero();
       for (const Affine& f : forms_)
       {
-        const double r = tau - f.b - f.a.dot(delta);
+        const double r = f.tau - f.b - f.a.dot(delta);
         if (r > 0)
         {
           H += f.a * f.a.transpose();
@@ -244,7 +279,9 @@ Status untangleLocally(const TetMesh& source, const std::vector<char>& movable,
       if (!movable[size_t(i)])
         continue;
       double worst = 0;
-      report.moves += optimizer.optimize(i, options.targets[size_t(level)], worst);
+      const int levels = int(options.targets.size());
+      report.moves += optimizer.optimize(
+        i, options.targets[size_t(level % levels)], level < levels, worst);
       minJ = std::min(minJ, worst);
     }
     ++report.sweeps;
@@ -257,7 +294,7 @@ Status untangleLocally(const TetMesh& source, const std::vector<char>& movable,
     else if (++stalled >= options.stallSweeps)
     {
       // Stuck at this target: an easier one, then more vertices.
-      if (level + 1 < int(options.targets.size()))
+      if (level + 1 < 2 * int(options.targets.size()))
         ++level;
       else if (rings < options.maxRings)
         ++rings;

@@ -28,9 +28,9 @@ namespace ht
 {
 struct LocalUntangleOptions
 {
-  int maxSweeps = 200;
-  int stallSweeps = 3; // sweeps without progress before the set grows by a ring
-  int maxRings = 4;    // rings around the tangled tets at most
+  int maxSweeps = 1000;
+  int stallSweeps = 10; // sweeps without progress before the set grows by a ring
+  int maxRings = 8;    // rings around the tangled tets at most
   // tau, in turn when stuck, as fractions of the mean |det J| of the vertex's tets
   std::vector<double> targets{ 0.2, 0.05, 0.01, 0.002 };
 };
