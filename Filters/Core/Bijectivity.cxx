@@ -85,7 +85,9 @@ Status repairBijectivity(const TetMesh& mesh, const std::vector<unsigned char>& 
       return reportProgress(progress, from + (to - from) * fraction, name);
     });
   };
-  ok = untangleLocally(mesh, movable, x, report.local, options.local, stage(0.1, 0.4));
+  LocalUntangleOptions local = options.local;
+  local.box = scales;
+  ok = untangleLocally(mesh, movable, x, report.local, local, stage(0.1, 0.4));
   if (!ok)
     return ok;
   report.localSeconds = report.local.seconds;
@@ -96,7 +98,7 @@ Status repairBijectivity(const TetMesh& mesh, const std::vector<unsigned char>& 
     if (!ok)
       return ok;
     LocalUntangleReport again;
-    ok = untangleLocally(mesh, movable, x, again, options.local, stage(0.9, 1.0));
+    ok = untangleLocally(mesh, movable, x, again, local, stage(0.9, 1.0));
     if (!ok)
       return ok;
     report.local.sweeps += again.sweeps;

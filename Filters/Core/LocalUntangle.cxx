@@ -25,8 +25,10 @@ class StarOptimizer
 {
 public:
   StarOptimizer(const TetMesh& source, Points& x, const std::vector<int>& start,
-    const std::vector<int>& incident, const std::vector<double>& volumes)
-    : source_(source)
+    const std::vector<int>& incident, const std::vector<double>& volumes,
+    const Eigen::Vector3d& box)
+    : box_(box)
+    , source_(source)
     , x_(x)
     , start_(start)
     , incident_(incident)
@@ -62,6 +64,7 @@ public:
     forms_.clear();
     for (int k = start_[size_t(i)]; k < start_[size_t(i) + 1]; ++k)
       forms_.push_back(affine(incident_[size_t(k)], i));
+    const size_t tets = forms_.size();
     double current = std::numeric_limits<double>::infinity(), positiveSum = 0;
     int positives = 0;
     for (const Affine& f : forms_)
@@ -74,9 +77,11 @@ public:
       }
     }
     worst = current;
+    const bool outside = box_.minCoeff() > 0 &&
+      ((x_.row(i).array() < 0).any() || (x_.row(i).array() > box_.transpose().array()).any());
     if (focused)
     {
-      if (current > 0 && badAround(i) == 0)
+      if (current > 0 && !outside && badAround(i) == 0)
         return false;
       const double target = tau * (positives > 0 ? positiveSum / positives : 1.0);
       for (Affine& f : forms_)
@@ -84,18 +89,28 @@ public:
     }
     else
     {
-      if (current >= tau)
+      if (current >= tau && !outside)
         return false;
       for (Affine& f : forms_)
         f.tau = tau;
     }
+    if (box_.minCoeff() > 0)
+      for (int k = 0; k < 3; ++k)
+      {
+        // Inside the cuboid: x_k / c_k >= 0 and 1 - x_k / c_k >= 0, weighted tenfold.
+        const double w = 10.0 / box_[k];
+        Affine low{ w * Eigen::Vector3d::Unit(k), w * x_(i, k), 0.0 };
+        Affine high{ -w * Eigen::Vector3d::Unit(k), w * (box_[k] - x_(i, k)), 0.0 };
+        forms_.push_back(low);
+        forms_.push_back(high);
+      }
     const int badBefore = focused ? badAround(i) : 0;
     const Eigen::Vector3d delta = minimizePenalty();
     if (delta.isZero() || !delta.allFinite())
       return false;
     double moved = std::numeric_limits<double>::infinity();
-    for (const Affine& f : forms_)
-      moved = std::min(moved, f.b + f.a.dot(delta));
+    for (size_t k = 0; k < tets; ++k)
+      moved = std::min(moved, forms_[k].b + forms_[k].a.dot(delta));
     const Eigen::RowVector3d old = x_.row(i);
     x_.row(i) += delta.transpose();
     if (focused && badAround(i) >= badBefore)
@@ -180,6 +195,7 @@ private:
     return delta;
   }
 
+  const Eigen::Vector3d box_;
   const TetMesh& source_;
   Points& x_;
   const std::vector<int>& start_;
@@ -229,7 +245,7 @@ Status untangleLocally(const TetMesh& source, const std::vector<char>& movable,
   }
 
   Points x = parameter;
-  StarOptimizer optimizer(source, x, first, incident, volumes);
+  StarOptimizer optimizer(source, x, first, incident, volumes, options.box);
   const auto badTets = [&]() {
     std::vector<int> bad;
     for (Eigen::Index t = 0; t < nt; ++t)
@@ -259,6 +275,14 @@ Status untangleLocally(const TetMesh& source, const std::vector<char>& movable,
           queue.push_back(i);
         }
       }
+    if (options.box.minCoeff() > 0)
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (!queued[size_t(i)] && movable[size_t(i)] &&
+          ((x.row(i).array() < 0).any() || (x.row(i).array() > options.box.transpose().array()).any()))
+        {
+          queued[size_t(i)] = 1;
+          queue.push_back(int(i));
+        }
     for (int ring = 0; ring < rings; ++ring)
     {
       const size_t size = queue.size();

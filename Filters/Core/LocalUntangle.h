@@ -1,19 +1,22 @@
-// Untangling by moving one vertex at a time (Gauss-Seidel over the tangled vertices), each
-// to where the worst of its tets is best: the classic optimization-based untangling of
-// Freitag and Plassmann (2000), with det J in place of the volume.
+// Untangling by moving one vertex at a time (Gauss-Seidel over the tangled vertices), in
+// the spirit of Freitag and Plassmann's optimization-based untangling (2000), with det J
+// in place of the volume.
 //
 // For a vertex x, the image volume of every tet around it is affine in x, so
-// d_t(x) = det J_t = image volume / source volume is too, and max_x min_t d_t(x) is a
-// small linear program. It is solved through the convex penalty
-//   Q_tau(x) = sum_t max(0, tau - d_t(x))^2
-// by an active-set Newton iteration, for a few targets tau from 0.2 down to 0.002 (det J
-// is about 1 on average, the cuboid map's scales multiplying to the solid's volume);
-// Q_tau reaches 0 exactly when every tet around x can have det J >= tau. A move is kept
-// only when it lowers the number of non-positive tets around x (exact predicate) or keeps
-// it and raises the worst det J, so every sweep is monotone.
-//
-// Sweeps visit the movable vertices of the non-positive tets; after stallSweeps sweeps
-// without fewer non-positive tets the set grows by a ring of vertices, up to maxRings.
+// d_t(x) = det J_t = image volume / source volume is too. Each move minimizes the convex
+// penalty
+//   Q(x) = sum_t max(0, tau_t - d_t(x))^2   (+ the cuboid's walls, when box is set)
+// by an active-set Newton iteration; Q reaches 0 exactly when every tet around x can have
+// det J >= tau_t. Two phases, each through the targets in turn when stuck:
+//   focused:  only vertices of non-positive tets move; their non-positive tets aim at
+//             target x (mean det J of the vertex's positive tets), a positive tet at
+//             min(that, half its det J); a move is kept only when it lowers the number of
+//             non-positive tets around x (exact predicate);
+//   absolute: every tet around x aims at the target as a det J (about 1 on average, the
+//             cuboid map's scales multiplying to the solid's volume), so vertices around
+//             the tangles move too and make room.
+// After stallSweeps sweeps without fewer non-positive tets the next target (then phase)
+// is taken, and at the end the visited set grows by a ring, up to maxRings.
 // Fixed vertices (e.g. the boundary after BoundaryEmbedding.h) never move, so a tet whose
 // four vertices are all fixed cannot be repaired here (split interior chords first:
 // FlatElements.h).
@@ -31,8 +34,12 @@ struct LocalUntangleOptions
   int maxSweeps = 1000;
   int stallSweeps = 10; // sweeps without progress before the set grows by a ring
   int maxRings = 8;    // rings around the tangled tets at most
-  // tau, in turn when stuck, as fractions of the mean |det J| of the vertex's tets
+  // tau, in turn when stuck: first (focused) as fractions of the mean det J of the
+  // vertex's positive tets, then as absolute det J
   std::vector<double> targets{ 0.2, 0.05, 0.01, 0.002 };
+  // When positive: the cuboid [0, box] movable vertices are kept in (a penalty ten
+  // times stronger than the det J terms), and vertices outside it move back.
+  Eigen::Vector3d box = Eigen::Vector3d::Zero();
 };
 
 struct LocalUntangleReport
