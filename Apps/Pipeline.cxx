@@ -93,6 +93,7 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
     tetrahedralize->SetTargetVertices(int(options.targetVertices));
     tetrahedralize->SetMaxVolume(options.maxVolume);
     tetrahedralize->SetRadiusEdgeRatio(options.radiusEdgeRatio);
+    tetrahedralize->SetMinDihedralAngle(options.minDihedralAngle);
     tetrahedralize->SetPreserveSurface(options.preserveSurface);
     tetrahedralize->SetKeepLargestComponent(options.keepLargestComponent);
     tetrahedralize->SetCheckSelfIntersections(options.checkSelfIntersections);

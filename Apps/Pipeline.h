@@ -16,6 +16,7 @@ struct ParameterizeOptions
   long long targetVertices = 0;
   double maxVolume = 0;
   double radiusEdgeRatio = 1.2;
+  double minDihedralAngle = 0;          // TetGen's dihedral bound in degrees (0: none)
   bool preserveSurface = true;
   bool keepLargestComponent = false;
   bool checkSelfIntersections = true;

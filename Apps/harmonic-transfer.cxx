@@ -36,7 +36,7 @@ const char* const kUsage =
   "\n"
   "commands:\n"
   "  parameterize --input SURFACE --output DIR [--target-vertices N] [--max-volume V]\n"
-  "               [--radius-edge R] [--no-preserve-surface]\n"
+  "               [--radius-edge R] [--min-dihedral DEG] [--no-preserve-surface]\n"
   "               [--frame principal|world|rotation] [--frame-rotation X,Y,Z]\n"
   "               [--patches FILE | --locked-patches FILE] [--largest-component]\n"
   "               [--repair-self-intersections]\n"
@@ -192,7 +192,7 @@ bool parseAngles(const std::string& text, double angles[3])
 
 int parameterizeCommand(int argc, char** argv)
 {
-  CommandLine args({ "input", "output", "target-vertices", "max-volume", "radius-edge", "frame", "patches",
+  CommandLine args({ "input", "output", "target-vertices", "max-volume", "radius-edge", "min-dihedral", "frame", "patches",
                      "tetgen-time-limit", "frame-rotation", "locked-patches" },
     { "no-preserve-surface", "largest-component", "repair-self-intersections",
       "no-self-intersection-check", "enforce-bijectivity", "no-flat-split" });
@@ -207,8 +207,11 @@ int parameterizeCommand(int argc, char** argv)
   if (!args.integer("target-vertices", options.targetVertices, error) ||
     !args.number("max-volume", options.maxVolume, error) ||
     !args.number("radius-edge", options.radiusEdgeRatio, error) ||
+    !args.number("min-dihedral", options.minDihedralAngle, error) ||
     !args.number("tetgen-time-limit", options.tetgenTimeLimit, error))
     return fail(error);
+  if (!(options.minDihedralAngle >= 0 && options.minDihedralAngle <= 30))
+    return fail("--min-dihedral must be between 0 and 30 degrees");
   options.keepLargestComponent = args.has("largest-component");
   options.repairSelfIntersections = args.has("repair-self-intersections");
   options.checkSelfIntersections = !args.has("no-self-intersection-check");
