@@ -194,4 +194,17 @@ std::string sharedMesh(const std::string& file)
   struct stat info;
   return stat(path.c_str(), &info) == 0 ? path : std::string();
 }
+std::vector<unsigned char> cubeFaceMasks(const TetMesh& mesh)
+{
+  std::vector<unsigned char> masks(size_t(mesh.points.rows()), 0);
+  for (Eigen::Index i = 0; i < mesh.points.rows(); ++i)
+    for (int d = 0; d < 3; ++d)
+    {
+      if (mesh.points(i, d) == 1.0)
+        masks[size_t(i)] |= 1u << (2 * d);
+      if (mesh.points(i, d) == 0.0)
+        masks[size_t(i)] |= 1u << (2 * d + 1);
+    }
+  return masks;
+}
 }

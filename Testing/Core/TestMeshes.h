@@ -4,11 +4,16 @@
 #include "Mesh.h"
 
 #include <string>
+#include <vector>
 
 namespace ht::testing
 {
 // [0,1]^3 split into n^3 cubes of 6 positively oriented tets each (Freudenthal split).
 TetMesh unitCubeTets(int n);
+
+// Patch masks of unitCubeTets' vertices: bit 2d on the face x_d = 1, bit 2d+1 on x_d = 0
+// (front/back, left/right, top/bottom as the cuboid map's patches).
+std::vector<unsigned char> cubeFaceMasks(const TetMesh& mesh);
 
 // Subdivided icosahedron of radius 1 (outward oriented), 10*4^s+2 vertices.
 SurfaceMesh icosphere(int subdivisions);

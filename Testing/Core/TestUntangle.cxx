@@ -18,19 +18,7 @@
 namespace
 {
 // Vertex masks of the six faces of the unit cube.
-std::vector<unsigned char> cubeFaceMasks(const ht::TetMesh& mesh)
-{
-  std::vector<unsigned char> masks(size_t(mesh.points.rows()), 0);
-  for (Eigen::Index i = 0; i < mesh.points.rows(); ++i)
-    for (int d = 0; d < 3; ++d)
-    {
-      if (mesh.points(i, d) == 1.0)
-        masks[size_t(i)] |= 1u << (2 * d);
-      if (mesh.points(i, d) == 0.0)
-        masks[size_t(i)] |= 1u << (2 * d + 1);
-    }
-  return masks;
-}
+using ht::testing::cubeFaceMasks;
 
 int invertedTets(const ht::TetMesh& mesh, const ht::Points& image)
 {
