@@ -10,7 +10,11 @@ endif ()
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(HT_BUILD_PARAVIEW "Build the VTK filters, the ParaView plugin and the CLI" ON)
+option(HT_BUILD_PLUGIN "With HT_BUILD_PARAVIEW: also the ParaView plugin and the Python wrapping" ON)
 option(HT_BUILD_TESTING "Build the tests" ON)
+# A libFuzzer target (Testing/Fuzz); needs clang. Instruments everything of ours for
+# coverage (-fsanitize=fuzzer-no-link); use with HT_SANITIZE=address,undefined.
+option(HT_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 set(HT_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder with the real test meshes (tests using them are skipped when it is absent)")
 
@@ -26,6 +30,12 @@ if (HT_SANITIZE)
   add_compile_options(-fsanitize=${HT_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${HT_SANITIZE})
 endif ()
+if (HT_BUILD_FUZZERS)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HT_BUILD_FUZZERS needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif ()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif ()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -38,6 +48,7 @@ if (HT_BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(Testing/Core)
+  add_subdirectory(Testing/Fuzz)
 endif ()
 
 if (HT_BUILD_PARAVIEW)

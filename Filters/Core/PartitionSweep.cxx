@@ -622,7 +622,9 @@ private:
     heap.push({ 0, source_ });
     while (!heap.empty())
     {
-      const auto [d, u] = heap.top();
+      // Not a structured binding: the lambdas below capture d and u (C++17 clang refuses).
+      const auto d = heap.top().first;
+      const auto u = heap.top().second;
       heap.pop();
       if (done_[u] || d > distance_[u])
         continue;

@@ -250,19 +250,30 @@ Status prepareSurface(SurfaceMesh& surface, const SurfacePreparationOptions& opt
       Status repaired = repairSelfIntersections(surface, report.repairHausdorff);
       if (!repaired)
         return repaired;
-      report.selfIntersectionsLeft = findSelfIntersections(surface).pairs;
+      // The repaired surface passes every check again: CGAL may leave it open, flat
+      // (zero volume) or inward (found by fuzzing, Testing/Fuzz/corpus/regression-*).
+      SurfacePreparationOptions recheck;
+      SurfacePreparationReport second;
+      const Status valid = prepareSurface(surface, recheck, second);
+      report.selfIntersectionsLeft = second.selfIntersectionsFound;
+      if (second.selfIntersectionsFound > 0)
+        return Status::failure("the self-intersection repair left " +
+          std::to_string(second.selfIntersectionsFound) + " of " + std::to_string(crossings.pairs) +
+          " crossing triangle pairs");
+      if (!valid)
+        return Status::failure("after repairing " + std::to_string(crossings.pairs) +
+          " self-intersecting triangle pairs: " + valid.message);
       // The repair re-triangulates: input triangles no longer map one to one.
       report.cleaning.originalOfPoint.assign(size_t(surface.points.rows()), -1);
       report.cleaning.originalOfTriangle.assign(size_t(surface.triangles.rows()), -1);
       report.changes.push_back("repaired " + std::to_string(crossings.pairs) +
         " self-intersecting triangle pairs (" + std::to_string(report.selfIntersectionsLeft) +
         " left, Hausdorff distance " + std::to_string(report.repairHausdorff) + ")");
-      topo = measureSurfaceTopology(surface);
-      if (report.selfIntersectionsLeft > 0 || topo.boundaryEdges > 0 || topo.eulerCharacteristic != 2)
-        return Status::failure("the self-intersection repair left " +
-          std::to_string(report.selfIntersectionsLeft) + " crossing pairs, " +
-          std::to_string(topo.boundaryEdges) + " boundary edges, Euler characteristic " +
-          std::to_string(topo.eulerCharacteristic));
+      for (const std::string& change : second.changes)
+        report.changes.push_back("after the repair: " + change);
+      report.reorientedTriangles += second.reorientedTriangles;
+      report.reversed = report.reversed != second.reversed;
+      topo = second.topology;
     }
     else if (crossings.pairs > 0)
       return Status::failure("the surface intersects itself: " + std::to_string(crossings.pairs) +

@@ -37,7 +37,7 @@ set_tests_properties(cli.bad_inputs PROPERTIES LABELS cli)
 
 find_program(HT_PVPYTHON pvpython)
 find_program(HT_XVFB_RUN xvfb-run)
-if (HT_PVPYTHON AND HT_XVFB_RUN)
+if (HT_BUILD_PLUGIN AND HT_PVPYTHON AND HT_XVFB_RUN)
   set(ht_python_env
     "PYTHONPATH=${CMAKE_BINARY_DIR}/${HT_PYTHON_DESTINATION}"
     "HT_PLUGIN=$<TARGET_FILE:HarmonicTransfer>"
@@ -61,6 +61,6 @@ if (HT_PVPYTHON AND HT_XVFB_RUN)
         "$<TARGET_FILE_DIR:HarmonicTransfer>" "${CMAKE_BINARY_DIR}/Testing/Temporary/gui")
     set_tests_properties(gui.paraview_app PROPERTIES LABELS gui TIMEOUT 400 RESOURCE_LOCK xserver)
   endif ()
-else ()
+elseif (HT_BUILD_PLUGIN)
   message(WARNING "pvpython or xvfb-run not found: the Python tests are not added")
 endif ()
