@@ -172,6 +172,11 @@ Status prepareSurface(SurfaceMesh& surface, const SurfacePreparationOptions& opt
     return Status::failure("the surface has " + std::to_string(bad) +
       " points with NaN or infinite coordinates");
   }
+  // Exact predicates (here and in TetGen) square and cube coordinate differences: beyond
+  // this they would overflow.
+  constexpr double kLargestCoordinate = 1e30;
+  if (surface.points.cwiseAbs().maxCoeff() > kLargestCoordinate)
+    return Status::failure("the surface has coordinates beyond 1e30 in magnitude; rescale it");
   if (surface.triangles.minCoeff() < 0 || surface.triangles.maxCoeff() >= surface.points.rows())
     return Status::failure("the surface has triangles with invalid point indices");
 
