@@ -6,3 +6,5 @@ bash "$root/scripts/setup.sh"
 cd "$root/build"
 # -E '^slow[.]': the untangling tests (see Testing/Core/CMakeLists.txt).
 ctest --output-on-failure -j 2 --timeout 600 -E '^slow[.]'
+# The same code under AddressSanitizer + UndefinedBehaviorSanitizer, and a short fuzz run.
+bash "$root/scripts/test-sanitizers.sh"

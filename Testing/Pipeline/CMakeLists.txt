@@ -34,6 +34,10 @@ add_test(NAME cli.parameterize_bunny
     "${HT_SHARED_DATA_DIR}")
 set_tests_properties(cli.parameterize_bunny PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
 set_tests_properties(cli.bad_inputs PROPERTIES LABELS cli)
+add_test(NAME cli.repair_scan_bunny
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_scan_repair.sh" $<TARGET_FILE:harmonic-transfer>
+    "${HT_SHARED_DATA_DIR}")
+set_tests_properties(cli.repair_scan_bunny PROPERTIES SKIP_RETURN_CODE 77 LABELS "cli;badinput")
 
 find_program(HT_PVPYTHON pvpython)
 find_program(HT_XVFB_RUN xvfb-run)
