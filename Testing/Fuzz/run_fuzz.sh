@@ -23,7 +23,12 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
   "$work/corpus" "$seeds" >"$work/log" 2>&1
 status=$?
 grep -E "^#[0-9]+ +(INITED|DONE)|stat::number_of_executed_units|stat::peak_rss_mb|new_units_added" "$work/log"
-if [ $status -ne 0 ] || [ -n "$(ls -A "$work/artifacts")" ]; then
+# slow-unit-* files (an input over 10 s, often just a loaded machine) are listed, not failed:
+# a real hang exceeds -timeout and leaves a timeout-* file.
+findings=$(ls "$work/artifacts" | grep -E '^(crash|leak|timeout|oom)-' || true)
+slow=$(ls "$work/artifacts" | grep -E '^slow-unit-' || true)
+[ -z "$slow" ] || echo "fuzz.prepare_surface: slow inputs (over 10 s here; rerun them alone): $slow"
+if [ $status -ne 0 ] || [ -n "$findings" ]; then
   tail -n 60 "$work/log"
   echo "fuzz.prepare_surface: the fuzzer found a problem (exit $status); inputs in $work/artifacts:"
   ls -l "$work/artifacts"
