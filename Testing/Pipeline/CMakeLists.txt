@@ -56,10 +56,14 @@ add_test(NAME cli.bijectivity_repair
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_bijectivity_repair.sh" $<TARGET_FILE:harmonic-transfer>
     "${HT_SHARED_DATA_DIR}")
 set_tests_properties(cli.bijectivity_repair PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
+add_test(NAME cli.repair_scan_bunny
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_scan_repair.sh" $<TARGET_FILE:harmonic-transfer>
+    "${HT_SHARED_DATA_DIR}")
+set_tests_properties(cli.repair_scan_bunny PROPERTIES SKIP_RETURN_CODE 77 LABELS "cli;badinput")
 
 find_program(HT_PVPYTHON pvpython)
 find_program(HT_XVFB_RUN xvfb-run)
-if (HT_PVPYTHON AND HT_XVFB_RUN)
+if (HT_BUILD_PLUGIN AND HT_PVPYTHON AND HT_XVFB_RUN)
   set(ht_python_env
     "PYTHONPATH=${CMAKE_BINARY_DIR}/${HT_PYTHON_DESTINATION}"
     "HT_PLUGIN=$<TARGET_FILE:HarmonicTransfer>"
@@ -102,6 +106,6 @@ if (HT_PVPYTHON AND HT_XVFB_RUN)
         "$<TARGET_FILE_DIR:HarmonicTransfer>" "${CMAKE_BINARY_DIR}/Testing/Temporary/gui")
     set_tests_properties(gui.paraview_app PROPERTIES LABELS gui TIMEOUT 400 RESOURCE_LOCK xserver)
   endif ()
-else ()
+elseif (HT_BUILD_PLUGIN)
   message(WARNING "pvpython or xvfb-run not found: the Python tests are not added")
 endif ()
