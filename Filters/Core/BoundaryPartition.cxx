@@ -6,6 +6,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <array>
@@ -22,6 +24,61 @@ namespace
 using Normals = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 constexpr int GuideMergeRounds = 20;
+
+// Triangle normals diffused over about radius on the dual graph: (M + radius^2 K) x = M n,
+// M the triangle areas, K the finite-volume stiffness l / |c_t - c_s| across each edge (c
+// the centroids), scaled across creases by evocube's smoothness factor
+// exp(-((n_t . n_s - 1) / creaseWidth)^2 / 2) (none when creaseWidth <= 0), so that the
+// faces of a CAD part keep their own normals while the bumps of a scanned surface fade.
+// Not renormalised (only clamped to length 1): where the normals cancel, around a limb,
+// the vector is short and every label costs about the same there. One sparse Cholesky
+// solve; the triangle normals when it fails.
+Normals diffusedNormals(const PartitionMesh& mesh, double radius, double creaseWidth)
+{
+  const int n = mesh.triangleCount;
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(size_t(4) * n);
+  Eigen::MatrixXd rhs(n, 3);
+  const double r2 = radius * radius;
+  Normals centroid(n, 3);
+  for (int t = 0; t < n; ++t)
+    centroid.row(t) = (mesh.surface->points.row(mesh.vertex(t, 0)) +
+      mesh.surface->points.row(mesh.vertex(t, 1)) + mesh.surface->points.row(mesh.vertex(t, 2))) / 3;
+  for (int t = 0; t < n; ++t)
+  {
+    const double mass = std::max(mesh.area[t], 1e-12 * mesh.totalArea / n + 1e-300);
+    rhs.row(t) = mesh.area[t] * mesh.normal.row(t);
+    double diagonal = mass;
+    for (int i = 0; i < 3; ++i)
+    {
+      const int h = 3 * t + i, s = mesh.across(h);
+      const double d = (centroid.row(t) - centroid.row(s)).norm();
+      double w = r2 * mesh.halfEdgeLength[h] / std::max(d, 1e-3 * mesh.meanEdgeLength);
+      if (creaseWidth > 0)
+      {
+        const double x = (mesh.normal.row(t).dot(mesh.normal.row(s)) - 1) / creaseWidth;
+        w *= std::max(1e-4, std::exp(-0.5 * x * x));
+      }
+      diagonal += w;
+      entries.emplace_back(t, s, -w);
+    }
+    entries.emplace_back(t, t, diagonal);
+  }
+  Eigen::SparseMatrix<double> matrix(n, n);
+  matrix.setFromTriplets(entries.begin(), entries.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(matrix);
+  Normals result = mesh.normal;
+  if (solver.info() != Eigen::Success)
+    return result;
+  const Eigen::MatrixXd x = solver.solve(rhs);
+  for (int t = 0; t < n; ++t)
+  {
+    const Eigen::RowVector3d value = x.row(t);
+    const double norm = value.norm();
+    result.row(t) = norm > 1 ? Eigen::RowVector3d(value / norm) : value;
+  }
+  return result;
+}
 
 // The triangle normals smoothed by iterations rounds of averaging onto the vertices (area
 // weighted) and back onto the triangles, renormalised. One round reaches about one ring of
@@ -616,8 +673,13 @@ PartitionResult partitionByDominantNormal(const SurfaceMesh& surface,
   PartitionMesh mesh;
   if (const Status built = buildPartitionMesh(surface, mesh); !built)
     return fail(built.message);
+  // The fidelity term of every stage uses the normals diffused over the layout scale.
+  PartitionMesh layoutMesh = mesh;
+  if (options.layoutScale > 0)
+    layoutMesh.normal = diffusedNormals(mesh, options.layoutScale * std::sqrt(mesh.totalArea),
+      options.creaseWidth);
   const PartitionCosts costs =
-    partitionCosts(mesh, frame, options.smoothness, options.lockedLabels);
+    partitionCosts(layoutMesh, frame, options.smoothness, options.lockedLabels);
   const int maxMoves = 50 * mesh.triangleCount + 1000;
   // The border weight makes single-triangle moves that bulge a straight border uphill, so
   // a descent on the full energy stops early; one on fidelity alone first lets the borders
@@ -658,7 +720,7 @@ PartitionResult partitionByDominantNormal(const SurfaceMesh& surface,
   // Candidates 2 to 4: a sweep along each axis, following the coarser guide.
   if (options.sweep)
   {
-    const std::vector<int> guide = guideLabels(mesh, frame, options);
+    const std::vector<int> guide = guideLabels(layoutMesh, frame, options);
     const PartitionCosts guided = guidedCosts(mesh, costs, guide);
     for (int axis = 0; axis < 3; ++axis)
     {

@@ -52,6 +52,16 @@ struct PartitionOptions
   // smoothness * l * (mean edge length), in the units of area of the fidelity cost
   // area * (1 - n . d). Above about 0.7 the borders start to cut the corners of a cube.
   double smoothness = 0.5;
+  // The scale of the layout, as a fraction of sqrt(surface area): the fidelity term of the
+  // energy (at every stage: guide, sweeps, descents) uses the triangle normals diffused over
+  // about this distance instead of the triangle normals, so that bumps, scales and the
+  // sides of limbs do not pull the borders around and each patch stays a compact region
+  // (armadillo: 1.6k border edges instead of 4.3k, no strips along the limbs). 0 uses the
+  // triangle normals. The diffusion is blocked across creases whose dihedral dot product
+  // n_t . n_s falls well below 1 - creaseWidth (evocube's exp(-((dot - 1) / w)^2 / 2)), so a
+  // CAD part keeps its borders on its sharp edges; creaseWidth <= 0 diffuses across them.
+  double layoutScale = 0.1;
+  double creaseWidth = 0.25;
   int smoothingPasses = 10; // label-smoothing sweeps over dominant-normal labels
   int maxCleanupPasses = 1; // opposite-contact repairs, each followed by island removal
   // Also build a layout by a sweep along each axis (PartitionSweep.h) that follows a
@@ -75,9 +85,10 @@ struct PartitionResult
   CubeLayoutReport layout;          // checkCubeLayout of the labels, or the input problem
   int cleanupPasses = 0;            // opposite-contact passes run on the dominant-normal
                                     // labels (step 2 below)
-  double fidelity = 0; // area-weighted mean of 1 - n . d over the triangles, d the
+  double fidelity = 0; // area-weighted mean of 1 - n . d over the triangles (their own
+                       // normals n, not the diffused ones), d the
                        // direction of the triangle's patch: 0 for a box, at most 2
-  double energy = 0;   // labelling energy of the result (PartitionMesh.h)
+  double energy = 0;   // labelling energy of the result (PartitionMesh.h, diffused normals)
   std::string method;  // the candidate kept: "dominant normal" or "sweep along <patch>"
 };
 
@@ -92,7 +103,8 @@ double partitionFidelity(const SurfaceMesh& surface, const Eigen::Matrix3d& fram
 // rows +u, +v, +w (orthonormal, right-handed).
 //
 // Looks for the cube layout of least labelling energy (fidelity area (1 - n . d) plus
-// smoothness times border length, PartitionMesh.h) among up to four candidates:
+// smoothness times border length, PartitionMesh.h, with n the normals diffused over
+// layoutScale) among up to four candidates:
 //   1. dominant normal: each free triangle takes the label d maximising n . d, then
 //      smoothingPasses sweeps give each free triangle the label of least energy given its
 //      neighbours;
@@ -111,8 +123,8 @@ double partitionFidelity(const SurfaceMesh& surface, const Eigen::Matrix3d& fram
 // A candidate that breaks a lock is dropped. On a genus-0 surface the result is a valid
 // layout unless the surface is very coarse or the locks cannot be met; otherwise
 // layout.failedRule says, for each candidate, which rule failed and where, and
-// patchOfTriangle holds the step-2 labels. Never throws. About O(F log F); about 0.4 s
-// for 86k triangles.
+// patchOfTriangle holds the step-2 labels. Never throws. About O(F log F) plus one sparse
+// Cholesky solve on the dual graph; about 0.6 s for 86k triangles.
 PartitionResult partitionByDominantNormal(const SurfaceMesh& surface,
   const Eigen::Matrix3d& frame, const PartitionOptions& options = {});
 }

@@ -11,7 +11,10 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <deque>
 #include <iostream>
 #include <map>
@@ -43,13 +46,72 @@ std::string missingMessage(const std::string& name)
   return name + ".obj not found in HT_SHARED_DATA_DIR (" + HT_SHARED_DATA_DIR + ")";
 }
 
-// Upper bounds on the fidelity (area-weighted mean of 1 - n . d) of the default partition,
-// a little above what it reaches, to catch regressions in quality.
+// Upper bounds on the fidelity (area-weighted mean of 1 - n . d, with the triangles' own
+// normals) of the default partition, a little above what it reaches, to catch regressions
+// in quality. The layout follows normals diffused over 0.1 sqrt(area), which trades some
+// fidelity for compact patches (armadillo 0.32 -> 0.41).
 double fidelityBound(const std::string& name)
 {
-  static const std::map<std::string, double> bound = { { "bunny", 0.28 }, { "spot", 0.25 },
-    { "mannequin", 0.18 }, { "fandisk", 0.18 }, { "max-planck", 0.22 }, { "armadillo", 0.36 } };
+  static const std::map<std::string, double> bound = { { "bunny", 0.34 }, { "spot", 0.27 },
+    { "mannequin", 0.18 }, { "fandisk", 0.18 }, { "max-planck", 0.235 }, { "armadillo", 0.44 } };
   return bound.at(name);
+}
+
+// How compact a layout is, independently of the resolution: the total border length over
+// sqrt(surface area), and the largest isoperimetric quotient perimeter^2 / (4 pi area) of a
+// patch (1 for a round disk; a patch with strips or tentacles has a long perimeter).
+struct Compactness
+{
+  double borderLength = 0;
+  double worstQuotient = 0;
+};
+
+Compactness compactness(const SurfaceMesh& surface, const std::vector<int>& labels)
+{
+  ht::PartitionMesh mesh;
+  Compactness result;
+  if (!ht::buildPartitionMesh(surface, mesh) || labels.size() != size_t(mesh.triangleCount))
+    return { 1e300, 1e300 };
+  std::array<double, ht::PatchCount> perimeter{}, area{};
+  for (int t = 0; t < mesh.triangleCount; ++t)
+  {
+    area[labels[t]] += mesh.area[t];
+    for (int i = 0; i < 3; ++i)
+      if (labels[mesh.across(3 * t + i)] != labels[t])
+        perimeter[labels[t]] += mesh.halfEdgeLength[3 * t + i];
+  }
+  for (int p = 0; p < ht::PatchCount; ++p)
+  {
+    result.borderLength += perimeter[p] / 2;
+    result.worstQuotient = std::max(result.worstQuotient,
+      area[p] > 0 ? perimeter[p] * perimeter[p] / (4 * double(EIGEN_PI) * area[p]) : 1e300);
+  }
+  result.borderLength /= std::sqrt(mesh.totalArea);
+  return result;
+}
+
+// Bounds on both, a little above what the default partition reaches. They guard against
+// the layout of before the diffused normals, where the armadillo's patches ran as strips
+// along its limbs: border length 22.2 sqrt(area) and a patch of quotient 42 (now 9.0 and
+// 6.2, 9.4 in one of the rotations); the other meshes were at 10.5 / 9.7 (bunny),
+// 8.1 / 4.8 (spot), 7.2 / 8.9 (mannequin), 8.7 / 9.9 (fandisk), 8.4 / 10.2 (max-planck).
+Compactness compactnessBound(const std::string& name)
+{
+  static const std::map<std::string, Compactness> bound = { { "bunny", { 7.5, 5 } },
+    { "spot", { 7.5, 5 } }, { "mannequin", { 6, 3 } }, { "fandisk", { 9.5, 11 } },
+    { "max-planck", { 6.5, 3 } }, { "armadillo", { 11, 12 } } };
+  return bound.at(name);
+}
+
+void expectCompact(const std::string& name, const SurfaceMesh& surface,
+  const ht::PartitionResult& result)
+{
+  const Compactness measured = compactness(surface, result.patchOfTriangle);
+  const Compactness bound = compactnessBound(name);
+  std::cout << name << ": border length " << measured.borderLength
+            << " sqrt(area), worst patch quotient " << measured.worstQuotient << "\n";
+  EXPECT_LT(measured.borderLength, bound.borderLength) << name;
+  EXPECT_LT(measured.worstQuotient, bound.worstQuotient) << name;
 }
 
 struct Timed
@@ -135,6 +197,7 @@ TEST_P(PartitionRealMesh, DefaultOptionsGiveValidLayout)
     EXPECT_EQ(layout.boundaryLoops[p], 1) << ht::patchName(p);
   }
   EXPECT_LT(timed.result.fidelity, fidelityBound(name));
+  expectCompact(name, *surface, timed.result);
   expectConsistent(*surface, timed.result, ht::principalAxesFrame(*surface));
 }
 
@@ -183,6 +246,7 @@ TEST_P(PartitionRotatedRealMesh, PrincipalAxesFrameGivesValidLayout)
   EXPECT_TRUE(timed.result.layout.valid) << timed.result.layout.failedRule;
   EXPECT_EQ(timed.result.layout.corners, 8);
   EXPECT_LT(timed.result.fidelity, fidelityBound(name));
+  expectCompact(name, surface, timed.result);
   expectConsistent(surface, timed.result, ht::principalAxesFrame(surface));
 }
 
