@@ -445,6 +445,8 @@ std::string inputProblem(const SurfaceMesh& surface, const Eigen::Matrix3d& fram
     return "the frame must be an orthonormal right-handed matrix (rows +u, +v, +w)";
   if (!surface.points.allFinite())
     return "the surface has non-finite point coordinates";
+  if (!std::isfinite(options.layoutScale) || !std::isfinite(options.creaseWidth))
+    return "the layout scale and the crease width must be finite numbers";
   const int triangleCount = int(surface.triangles.rows());
   if (options.lockedLabels.empty())
     return {};
