@@ -22,7 +22,7 @@ struct ParameterizeOptions
   bool checkSelfIntersections = true;
   bool repairSelfIntersections = false;
   double tetgenTimeLimit = 0;           // seconds, 0: none
-  bool enforceBijectivity = false;      // untangle inverted tets after the harmonic map (experimental)
+  bool enforceBijectivity = true;       // repair the folds of the harmonic map (Bijectivity.h)
   bool splitFlatElements = true;        // split tets flat by construction before solving
   int frame = 0;                        // vtkHTBoundaryPartition::Frames
   double frameRotation[3] = { 0, 0, 0 }; // degrees (ParaView's Transform Rotate), frame 2 only

@@ -41,7 +41,7 @@ const char* const kUsage =
   "               [--patches FILE | --locked-patches FILE] [--largest-component]\n"
   "               [--repair-self-intersections]\n"
   "               [--no-self-intersection-check] [--tetgen-time-limit SECONDS]\n"
-  "               [--enforce-bijectivity] [--no-flat-split]\n"
+  "               [--no-bijectivity-repair] [--no-flat-split]\n"
   "      Tetrahedralizes a closed genus-0 surface (.obj .stl .ply .vtp .vtk, or a .vtu of\n"
   "      tetrahedra), partitions its boundary into six patches and computes the cuboid\n"
   "      map. Writes DIR/volume.vtu, DIR/cuboid.vtu, DIR/patches.vtp and DIR/report.json.\n"
@@ -195,7 +195,7 @@ int parameterizeCommand(int argc, char** argv)
   CommandLine args({ "input", "output", "target-vertices", "max-volume", "radius-edge", "min-dihedral", "frame", "patches",
                      "tetgen-time-limit", "frame-rotation", "locked-patches" },
     { "no-preserve-surface", "largest-component", "repair-self-intersections",
-      "no-self-intersection-check", "enforce-bijectivity", "no-flat-split" });
+      "no-self-intersection-check", "enforce-bijectivity", "no-bijectivity-repair", "no-flat-split" });
   std::string error;
   if (!args.parse(argc, argv, 2, error))
     return fail(error + "\n" + kUsage);
@@ -215,7 +215,8 @@ int parameterizeCommand(int argc, char** argv)
   options.keepLargestComponent = args.has("largest-component");
   options.repairSelfIntersections = args.has("repair-self-intersections");
   options.checkSelfIntersections = !args.has("no-self-intersection-check");
-  options.enforceBijectivity = args.has("enforce-bijectivity");
+  // --enforce-bijectivity (the default now) is still accepted.
+  options.enforceBijectivity = !args.has("no-bijectivity-repair");
   options.splitFlatElements = !args.has("no-flat-split");
   if (options.targetVertices < 0 || options.targetVertices > 100000000)
     return fail("--target-vertices must be between 0 and 100000000");

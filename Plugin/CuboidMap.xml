@@ -19,9 +19,9 @@
       <IdTypeVectorProperty name="BaseVertex" command="SetBaseVertex" number_of_elements="1" default_values="-1" panel_visibility="advanced">
         <Documentation>Base vertex of the integration (on the front patch); -1 picks one.</Documentation>
       </IdTypeVectorProperty>
-      <IntVectorProperty name="EnforceBijectivity" command="SetEnforceBijectivity" number_of_elements="1" default_values="0" panel_visibility="advanced">
+      <IntVectorProperty name="EnforceBijectivity" command="SetEnforceBijectivity" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Repair inverted tetrahedra of the harmonic map by foldover-free untangling (boundary vertices stay on their cuboid faces). The counts and distortion before the repair are kept in the field data. Experimental: slow on large meshes.</Documentation>
+        <Documentation>Repair the folds of the harmonic map (on by default): the boundary is made one to one onto the cuboid's surface (patch vertices stay in their face, border vertices on their cuboid edge), then the interior is untangled vertex by vertex. The repaired map is kept only when it has fewer inverted tetrahedra plus vertices outside the cuboid. It does not always reach zero: the field data "InvertedTetrahedra" and "Bijective" say what is left, and the figures before the repair are kept ("InvertedBeforeRepair", ...).</Documentation>
       </IntVectorProperty>
       <OutputPort name="Solid" index="0"/>
       <OutputPort name="Cuboid" index="1"/>

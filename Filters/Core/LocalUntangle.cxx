@@ -256,6 +256,7 @@ Status untangleLocally(const TetMesh& source, const std::vector<char>& movable,
   std::vector<int> bad = badTets();
   report.badBefore = int(bad.size());
   int best = report.badBefore, stalled = 0, rings = 0, level = 0;
+  Points bestPositions = x; // the absolute phase can tangle more than it untangles
   std::vector<char> queued(static_cast<size_t>(n), 0);
   double minJ = std::numeric_limits<double>::infinity();
   for (int sweep = 0; sweep < options.maxSweeps && !bad.empty(); ++sweep)
@@ -313,6 +314,7 @@ Status untangleLocally(const TetMesh& source, const std::vector<char>& movable,
     if (int(bad.size()) < best)
     {
       best = int(bad.size());
+      bestPositions = x;
       stalled = 0;
     }
     else if (++stalled >= options.stallSweeps)
@@ -328,6 +330,11 @@ Status untangleLocally(const TetMesh& source, const std::vector<char>& movable,
     }
   }
   report.rings = rings;
+  if (int(bad.size()) > best)
+  {
+    x = bestPositions;
+    bad = badTets();
+  }
   report.badAfter = int(bad.size());
   for (int t : bad)
   {

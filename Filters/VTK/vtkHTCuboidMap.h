@@ -48,7 +48,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkIdType BaseVertex = -1;
-  bool EnforceBijectivity = false;
+  bool EnforceBijectivity = true;
 
 private:
   vtkHTCuboidMap(const vtkHTCuboidMap&) = delete;

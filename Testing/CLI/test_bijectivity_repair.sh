@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# harmonic-transfer parameterize --enforce-bijectivity on bunny: the boundary comes out
-# one to one onto the cuboid's surface, the repair keeps fixed coordinates on their faces,
-# and it removes most inverted tets (it does not yet reach zero: docs/decisions.md,
-# "Bijectivity repair"). The report says which.
+# harmonic-transfer parameterize on bunny, with the bijectivity repair (the default) and
+# without it (--no-bijectivity-repair): the boundary comes out one to one onto the cuboid's
+# surface, the repair keeps fixed coordinates on their faces, and it removes nearly all
+# inverted tets (measured 372 -> 7; zero is not reached on every mesh: docs/decisions.md
+# section 17). The report says which.
 set -eu
 cli="$1"
 data="$2"
@@ -12,8 +13,8 @@ if [ ! -f "$data/bunny.obj" ]; then
 fi
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-"$cli" parameterize --input "$data/bunny.obj" --output "$out/plain"
-"$cli" parameterize --input "$data/bunny.obj" --output "$out/repaired" --enforce-bijectivity
+"$cli" parameterize --input "$data/bunny.obj" --output "$out/plain" --no-bijectivity-repair
+"$cli" parameterize --input "$data/bunny.obj" --output "$out/repaired"
 /usr/bin/python3 - "$out/plain/report.json" "$out/repaired/report.json" "$out/repaired/volume.vtu" <<'PY'
 import json, sys
 plain = json.load(open(sys.argv[1]))
@@ -24,7 +25,7 @@ before, after = r["inverted_before_repair"], r["inverted_tetrahedra"]
 assert before == plain["inverted_tetrahedra"], (before, plain["inverted_tetrahedra"])
 assert before > 0, "bunny's harmonic map folds: nothing to test otherwise"
 assert r["folded_boundary_before_repair"] > 0 and r["folded_boundary_after_repair"] == 0, r
-assert after < before / 2, f"the repair removed too little: {before} -> {after}"
+assert after <= before / 10, f"the repair removed too little: {before} -> {after}"
 assert r["bijective"] == (after == 0 and r["outside_cuboid"] == 0), r
 assert r["outside_cuboid"] <= r["outside_cuboid_before_repair"] + 10, r
 print(f"inverted {before} -> {after}, folded boundary {r['folded_boundary_before_repair']} -> 0, "
