@@ -100,7 +100,7 @@ int vtkHTCuboidMap::RequestData(
                       << " before) and " << repair.outsideAfter << " vertices outside the cuboid.");
   }
 
-  if (!vtkHTCoreAdapter::reportStage(this, 0.9, "output arrays"))
+  if (!vtkHTCoreAdapter::reportStage(this, 0.92, "output arrays"))
   {
     vtkErrorMacro("Cancelled after the integration; the output is empty.");
     return 0;
