@@ -11,6 +11,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(HT_BUILD_PARAVIEW "Build the VTK filters, the ParaView plugin and the CLI" ON)
 option(HT_BUILD_TESTING "Build the tests" ON)
+option(HT_BUILD_BENCH "Build the timing programs of bench/ (solver_bench; not tests)" ON)
 set(HT_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder with the real test meshes (tests using them are skipped when it is absent)")
 
@@ -33,6 +34,9 @@ find_package(TetGen REQUIRED)
 find_package(Cholmod)
 
 add_subdirectory(Filters/Core)
+if (HT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif ()
 
 if (HT_BUILD_TESTING)
   enable_testing()

@@ -5,6 +5,8 @@
 //   solver_bench surface.obj [--target N] [--repeat R] [--masks slabs|dominant]
 //     [--order tetgen|morton|random] [--backends hypre,cholmod,eigen-ldlt,automatic]
 //     [--reference cholmod|eigen-ldlt|none] [--cache tets.bin] [--no-pipeline]
+//     [--volume mesh.bin] (the pipeline's own tet mesh and PatchMask, written from a
+//     parameterize volume.vtu by bench/export_volume.py; replaces the surface and masks)
 //     hypre sweeps (comma lists, every combination runs): [--tolerance 1e-8,1e-10]
 //     [--theta 0.25,0.5] [--aggressive 0,1,2] [--agg-interp 4] [--coarsen 10]
 //     [--interp 6] [--pmax 4] [--relax -1,6]
@@ -156,7 +158,8 @@ std::vector<double> numbers(const std::string& list)
 }
 
 // Renumbers the vertices: newIndex[old] = new.
-void renumber(ht::TetrahedralizeResult& result, const std::vector<int>& order)
+void renumber(ht::TetrahedralizeResult& result, const std::vector<int>& order,
+  std::vector<unsigned char>& masks)
 {
   const Eigen::Index n = result.mesh.points.rows();
   std::vector<int> newIndex(static_cast<size_t>(n));
@@ -174,6 +177,13 @@ void renumber(ht::TetrahedralizeResult& result, const std::vector<int>& order)
       result.mesh.tets(t, c) = newIndex[size_t(result.mesh.tets(t, c))];
   result.mesh.points = points;
   result.surfacePointOfVertex = surfacePoint;
+  if (!masks.empty())
+  {
+    std::vector<unsigned char> moved(masks.size());
+    for (Eigen::Index k = 0; k < n; ++k)
+      moved[size_t(k)] = masks[size_t(order[size_t(k)])];
+    masks = moved;
+  }
 }
 
 std::vector<int> mortonOrder(const ht::Points& points)
@@ -248,6 +258,30 @@ std::vector<unsigned char> dominantAxisMasks(const ht::TetrahedralizeResult& r)
     masks[size_t(i)] = 1u << (2 * axis + (x[axis] > 0 ? 0 : 1));
   }
   return masks;
+}
+
+// The mesh and the patch masks of a parameterize run (bench/export_volume.py).
+bool loadVolume(const std::string& path, ht::TetrahedralizeResult& r,
+  std::vector<unsigned char>& masks)
+{
+  std::ifstream in(path, std::ios::binary);
+  int64_t nv = 0, nt = 0;
+  in.read(reinterpret_cast<char*>(&nv), sizeof nv);
+  in.read(reinterpret_cast<char*>(&nt), sizeof nt);
+  if (!in || nv <= 0 || nt <= 0)
+    return false;
+  r.mesh.points.resize(nv, 3);
+  r.mesh.tets.resize(nt, 4);
+  masks.resize(size_t(nv));
+  in.read(reinterpret_cast<char*>(r.mesh.points.data()), std::streamsize(nv * 3 * sizeof(double)));
+  in.read(reinterpret_cast<char*>(r.mesh.tets.data()), std::streamsize(nt * 4 * sizeof(int)));
+  in.read(reinterpret_cast<char*>(masks.data()), std::streamsize(nv));
+  r.surfacePointOfVertex.assign(size_t(nv), -1);
+  for (int64_t i = 0; i < nv; ++i)
+    if (masks[size_t(i)])
+      r.surfacePointOfVertex[size_t(i)] = int(i);
+  r.switches = "volume file";
+  return bool(in);
 }
 
 // The three Dirichlet problems of solveHarmonicForms.
@@ -346,7 +380,7 @@ int main(int argc, char** argv)
                  "[--coarsen list] [--interp list] [--pmax list] [--relax list]\n";
     return 2;
   }
-  std::string path = argv[1], maskKind = "slabs", order = "tetgen", cache;
+  std::string path = argv[1], maskKind = "slabs", order = "tetgen", cache, volume;
   std::string referenceName = "cholmod";
   int target = 0, repeat = 3;
   std::string backends = "hypre,cholmod";
@@ -393,6 +427,8 @@ int main(int argc, char** argv)
       referenceName = next();
     else if (key == "--cache")
       cache = next();
+    else if (key == "--volume")
+      volume = next();
     else if (key == "--no-pipeline")
       pipeline = false;
     else
@@ -402,20 +438,30 @@ int main(int argc, char** argv)
     }
   }
 
-  const ht::SurfaceMesh surface = readObj(path);
-  if (surface.triangles.rows() == 0)
-  {
-    std::cerr << "cannot read " << path << "\n";
-    return 1;
-  }
-  ht::TetrahedralizeOptions tetOptions;
-  tetOptions.targetVertices = target;
   ht::TetrahedralizeResult tets;
-  double tetgenSeconds = 0, tetgenCpu = std::nan("");
+  std::vector<unsigned char> volumeMasks;
+  double tetgenSeconds = std::nan(""), tetgenCpu = std::nan("");
   auto start = Clock::now();
   ht::Status ok;
-  if (cache.empty() || !loadTets(cache, tets, tetgenSeconds))
+  if (!volume.empty())
   {
+    if (!loadVolume(volume, tets, volumeMasks))
+    {
+      std::cerr << "cannot read " << volume << "\n";
+      return 1;
+    }
+    maskKind = "volume";
+  }
+  else if (cache.empty() || !loadTets(cache, tets, tetgenSeconds))
+  {
+    const ht::SurfaceMesh surface = readObj(path);
+    if (surface.triangles.rows() == 0)
+    {
+      std::cerr << "cannot read " << path << "\n";
+      return 1;
+    }
+    ht::TetrahedralizeOptions tetOptions;
+    tetOptions.targetVertices = target;
     const double cpu = cpuSeconds();
     ok = ht::tetrahedralize(surface, tetOptions, tets);
     tetgenSeconds = secondsSince(start);
@@ -429,16 +475,18 @@ int main(int argc, char** argv)
       saveTets(cache, tets, tetgenSeconds);
   }
   if (order == "morton")
-    renumber(tets, mortonOrder(tets.mesh.points));
+    renumber(tets, mortonOrder(tets.mesh.points), volumeMasks);
   else if (order == "random")
   {
     std::vector<int> perm(size_t(tets.mesh.points.rows()));
     std::iota(perm.begin(), perm.end(), 0);
     std::shuffle(perm.begin(), perm.end(), std::mt19937(1));
-    renumber(tets, perm);
+    renumber(tets, perm, volumeMasks);
   }
   const ht::TetMesh& mesh = tets.mesh;
-  const auto masks = maskKind == "dominant" ? dominantAxisMasks(tets) : slabMasks(tets);
+  const auto masks = maskKind == "volume" ? volumeMasks
+    : maskKind == "dominant"              ? dominantAxisMasks(tets)
+                                          : slabMasks(tets);
 
   ht::TetGeometry geometry;
   const Timing geometryTime = minTime(repeat, [&] { geometry = ht::computeTetGeometry(mesh); });

@@ -16,6 +16,9 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 
 // #V by #V. Degenerate tets contribute nothing.
 SparseMatrix cotangentStiffness(const TetMesh& mesh, const TetGeometry& geometry);
+// The same matrix, bit for bit, from the mesh alone (gradients computed on the fly, no
+// TetGeometry kept); degenerateTets, when given, gets TetGeometry's count.
+SparseMatrix cotangentStiffness(const TetMesh& mesh, int* degenerateTets = nullptr);
 
 // Number of edges whose weight w_ij = -K_ij is negative (strictly below
 // -1e-12 times the largest |K_ij|), and the number of edges.

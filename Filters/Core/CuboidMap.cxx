@@ -29,10 +29,8 @@ Status integrateToCuboid(const TetMesh& mesh, const std::vector<unsigned char>& 
     return Status::failure("cancelled");
 
   auto start = std::chrono::steady_clock::now();
-  const TetGeometry geometry = computeTetGeometry(mesh);
-  const FrameIntegrals integrals = integrateFrameTerms(geometry.volumes,
-    tetGradients(mesh, geometry, forms.u), tetGradients(mesh, geometry, forms.v),
-    tetGradients(mesh, geometry, forms.w));
+  // Straight from the mesh: no TetGeometry and per-tet gradient arrays (fresh memory).
+  const FrameIntegrals integrals = integrateFrameTerms(mesh, forms.u, forms.v, forms.w);
   Status ok = orthogonalityScales(integrals, map.scales);
   if (!ok)
     return ok;

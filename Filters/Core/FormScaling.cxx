@@ -1,6 +1,10 @@
 #include "FormScaling.h"
 
+#include "Parallel.h"
+#include "TetGeometry.h"
+
 #include <cmath>
+#include <vector>
 
 namespace ht
 {
@@ -20,6 +24,50 @@ FrameIntegrals integrateFrameTerms(const Eigen::VectorXd& volumes, const Points&
     r.volume += vol;
   }
   return r;
+}
+
+FrameIntegrals integrateFrameTerms(const TetMesh& mesh, const Eigen::VectorXd& u,
+  const Eigen::VectorXd& v, const Eigen::VectorXd& w)
+{
+  const Eigen::Index nt = mesh.tets.rows();
+  const int64_t block = 8192;
+  std::vector<FrameIntegrals> partial(size_t(parallelBlocks(nt, block)));
+  const double tiny = degenerateVolume(mesh);
+  const Eigen::VectorXd* potentials[3] = { &u, &v, &w };
+  parallelForBlocks(nt, block, [&](int64_t b, int64_t begin, int64_t end) {
+    FrameIntegrals& r = partial[size_t(b)];
+    Eigen::Matrix<double, 4, 3, Eigen::RowMajor> gradients;
+    double volume = 0;
+    for (int64_t t = begin; t < end; ++t)
+    {
+      tetBarycentricGradients(mesh, t, tiny, volume, gradients);
+      Eigen::Vector3d e[3];
+      for (int f = 0; f < 3; ++f)
+      {
+        Eigen::RowVector3d g = Eigen::RowVector3d::Zero(); // as tetGradients sums
+        for (int k = 0; k < 4; ++k)
+          g += (*potentials[f])[mesh.tets(t, k)] * gradients.row(k);
+        e[f] = g.transpose();
+      }
+      const double vol = std::abs(volume);
+      const Eigen::Vector3d &a = e[0], &bb = e[1], &c = e[2];
+      r.crossNorms[0] += vol * bb.cross(c).squaredNorm();
+      r.crossNorms[1] += vol * c.cross(a).squaredNorm();
+      r.crossNorms[2] += vol * a.cross(bb).squaredNorm();
+      r.norms += vol * Eigen::Vector3d(a.squaredNorm(), bb.squaredNorm(), c.squaredNorm());
+      r.tripleProduct += vol * a.dot(bb.cross(c));
+      r.volume += vol;
+    }
+  });
+  FrameIntegrals sum;
+  for (const FrameIntegrals& r : partial)
+  {
+    sum.crossNorms += r.crossNorms;
+    sum.norms += r.norms;
+    sum.tripleProduct += r.tripleProduct;
+    sum.volume += r.volume;
+  }
+  return sum;
 }
 
 double orthogonalityEnergy(const FrameIntegrals& r, const Eigen::Vector3d& c)

@@ -30,6 +30,13 @@ struct FrameIntegrals
 FrameIntegrals integrateFrameTerms(const Eigen::VectorXd& volumes, const Points& e0,
   const Points& e1, const Points& e2);
 
+// The same integrals of the three potentials' gradients, computed tet by tet from the
+// mesh (no per-tet arrays) on the core's threads. Summed in fixed blocks of tets, so the
+// result does not depend on the number of threads (it may differ from the overload above
+// in the last bits: another summation order).
+FrameIntegrals integrateFrameTerms(const TetMesh& mesh, const Eigen::VectorXd& u,
+  const Eigen::VectorXd& v, const Eigen::VectorXd& w);
+
 double orthogonalityEnergy(const FrameIntegrals& integrals, const Eigen::Vector3d& scales);
 
 // The constrained minimizer. Fails when a form vanishes (D_k = 0 or A_k = 0).

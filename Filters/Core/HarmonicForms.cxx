@@ -1,5 +1,7 @@
 #include "HarmonicForms.h"
 
+#include "SpatialOrder.h"
+
 #include <chrono>
 #include <string>
 
@@ -66,25 +68,37 @@ Status solveHarmonicForms(const TetMesh& mesh, const std::vector<unsigned char>&
     if (!ok)
       return ok;
   }
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+    for (int c = 0; c < 4; ++c)
+      if (mesh.tets(t, c) < 0 || mesh.tets(t, c) >= n)
+        return Status::failure("a tetrahedron has a vertex index out of range");
   if (!reportProgress(progress, 0.0, "assemble stiffness"))
     return Status::failure("cancelled");
   const auto start = std::chrono::steady_clock::now();
-  const TetGeometry geometry = computeTetGeometry(mesh);
-  const SparseMatrix stiffness = cotangentStiffness(mesh, geometry);
-  forms.degenerateTets = geometry.degenerateTets;
+  // Everything below runs on the mesh renumbered along a Morton curve (SpatialOrder.h):
+  // the assembly and the AMG solves are faster in that order. The potentials are put
+  // back in the mesh's own order at the end.
+  std::vector<int> newIndex;
+  const std::vector<int> order = mortonOrder(mesh.points);
+  const TetMesh local = renumberedMesh(mesh, order, newIndex);
+  std::vector<unsigned char> masks(static_cast<size_t>(n));
+  for (Eigen::Index k = 0; k < n; ++k)
+    masks[size_t(k)] = patchMasks[size_t(order[size_t(k)])];
+  const SparseMatrix stiffness = cotangentStiffness(local, &forms.degenerateTets);
   forms.weights = countNegativeWeights(stiffness);
   forms.assemblySeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (!reportProgress(progress, 0.1, "solve u"))
     return Status::failure("cancelled");
-  Status ok = solveHarmonicCoordinate(mesh, stiffness, patchMasks, Front, Back, forms.u,
-    &forms.solveU, options.solve);
+  Eigen::VectorXd u, v, h = Eigen::VectorXd::Zero(n), f2;
+  Status ok = solveHarmonicCoordinate(local, stiffness, masks, Front, Back, u, &forms.solveU,
+    options.solve);
   if (!ok)
     return Status::failure("solving u: " + ok.message);
   if (!reportProgress(progress, 0.4, "solve v"))
     return Status::failure("cancelled");
-  ok = solveHarmonicCoordinate(mesh, stiffness, patchMasks, Left, Right, forms.v, &forms.solveV,
+  ok = solveHarmonicCoordinate(local, stiffness, masks, Left, Right, v, &forms.solveV,
     options.solve);
   if (!ok)
     return Status::failure("solving v: " + ok.message);
@@ -92,21 +106,31 @@ Status solveHarmonicForms(const TetMesh& mesh, const std::vector<unsigned char>&
     return Status::failure("cancelled");
 
   // omega2 = dh + df2 with K (h + f2) = 0 off the top and bottom: the load on f2 is -K h.
-  forms.h = Eigen::VectorXd::Zero(n);
   std::vector<char> fixed(size_t(n), 0);
   for (Eigen::Index i = 0; i < n; ++i)
   {
-    const unsigned char m = patchMasks[size_t(i)];
+    const unsigned char m = masks[size_t(i)];
     if (m & (1u << Top))
-      forms.h[i] = 1.0;
+      h[i] = 1.0;
     if (m & ((1u << Top) | (1u << Bottom)))
       fixed[size_t(i)] = 1;
   }
-  const Eigen::VectorXd load = -(stiffness * forms.h);
+  const Eigen::VectorXd load = -(stiffness * h);
   ok = solveDirichlet(
-    stiffness, fixed, Eigen::VectorXd::Zero(n), load, forms.f2, &forms.solveW, options.solve);
+    stiffness, fixed, Eigen::VectorXd::Zero(n), load, f2, &forms.solveW, options.solve);
   if (!ok)
     return Status::failure("solving the exact correction of w: " + ok.message);
+  // Back to the mesh's vertex order.
+  for (Eigen::VectorXd* x : { &forms.u, &forms.v, &forms.h, &forms.f2 })
+    x->resize(n);
+  for (Eigen::Index k = 0; k < n; ++k)
+  {
+    const int i = order[size_t(k)];
+    forms.u[i] = u[k];
+    forms.v[i] = v[k];
+    forms.h[i] = h[k];
+    forms.f2[i] = f2[k];
+  }
   forms.w = forms.h + forms.f2;
   if (!reportProgress(progress, 1.0, "forms solved"))
     return Status::failure("cancelled");

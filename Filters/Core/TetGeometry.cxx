@@ -1,5 +1,7 @@
 #include "TetGeometry.h"
 
+#include "Parallel.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -8,40 +10,33 @@
 
 namespace ht
 {
+double degenerateVolume(const TetMesh& mesh)
+{
+  double diagonal = 0;
+  if (mesh.points.rows() > 0)
+    diagonal = (mesh.points.colwise().maxCoeff() - mesh.points.colwise().minCoeff()).norm();
+  return 1e-14 * diagonal * diagonal * diagonal;
+}
+
 TetGeometry computeTetGeometry(const TetMesh& mesh)
 {
   TetGeometry g;
   const Eigen::Index nt = mesh.tets.rows();
   g.volumes.resize(nt);
-  g.barycentricGradients.setZero(4 * nt, 3);
-  double diagonal = 0;
-  if (mesh.points.rows() > 0)
-    diagonal = (mesh.points.colwise().maxCoeff() - mesh.points.colwise().minCoeff()).norm();
-  const double tiny = 1e-14 * diagonal * diagonal * diagonal;
-  for (Eigen::Index t = 0; t < nt; ++t)
-  {
-    const Eigen::RowVector3d a = mesh.points.row(mesh.tets(t, 0));
-    Eigen::Matrix3d edges; // rows: b-a, c-a, d-a
-    for (int k = 0; k < 3; ++k)
-      edges.row(k) = mesh.points.row(mesh.tets(t, k + 1)) - a;
-    const double det = edges.determinant();
-    g.volumes[t] = det / 6.0;
-    if (std::abs(g.volumes[t]) <= tiny)
+  g.barycentricGradients.resize(4 * nt, 3);
+  const double tiny = degenerateVolume(mesh);
+  std::vector<int> degenerate(size_t(parallelBlocks(nt, 16384)), 0);
+  parallelForBlocks(nt, 16384, [&](int64_t block, int64_t begin, int64_t end) {
+    Eigen::Matrix<double, 4, 3, Eigen::RowMajor> gradients;
+    for (int64_t t = begin; t < end; ++t)
     {
-      ++g.degenerateTets;
-      continue;
+      if (!tetBarycentricGradients(mesh, t, tiny, g.volumes[t], gradients))
+        ++degenerate[size_t(block)];
+      g.barycentricGradients.middleRows<4>(4 * t) = gradients;
     }
-    // The gradients of barycentric coordinates 1..3 are the columns of edges^{-1};
-    // the gradient of coordinate 0 is minus their sum.
-    const Eigen::Matrix3d inverse = edges.inverse();
-    Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
-    for (int k = 0; k < 3; ++k)
-    {
-      g.barycentricGradients.row(4 * t + k + 1) = inverse.col(k).transpose();
-      sum += inverse.col(k).transpose();
-    }
-    g.barycentricGradients.row(4 * t) = -sum;
-  }
+  });
+  for (int d : degenerate)
+    g.degenerateTets += d;
   return g;
 }
 
@@ -50,13 +45,15 @@ Points tetGradients(const TetMesh& mesh, const TetGeometry& geometry,
 {
   const Eigen::Index nt = mesh.tets.rows();
   Points gradients(nt, 3);
-  for (Eigen::Index t = 0; t < nt; ++t)
-  {
-    Eigen::RowVector3d g = Eigen::RowVector3d::Zero();
-    for (int k = 0; k < 4; ++k)
-      g += vertexValues[mesh.tets(t, k)] * geometry.barycentricGradients.row(4 * t + k);
-    gradients.row(t) = g;
-  }
+  parallelFor(nt, 16384, [&](int64_t begin, int64_t end) {
+    for (int64_t t = begin; t < end; ++t)
+    {
+      Eigen::RowVector3d g = Eigen::RowVector3d::Zero();
+      for (int k = 0; k < 4; ++k)
+        g += vertexValues[mesh.tets(t, k)] * geometry.barycentricGradients.row(4 * t + k);
+      gradients.row(t) = g;
+    }
+  });
   return gradients;
 }
 
