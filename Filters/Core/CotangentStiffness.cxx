@@ -53,7 +53,7 @@ SparseMatrix assembleStiffness(const TetMesh& mesh, const TetGradients& gradient
     }
   };
   // One contiguous range of rows per thread (each allocates its marks once).
-  const int parts = int(std::min<int64_t>(parallelThreads(), std::max(1, n / 8192)));
+  const int parts = int(std::min<int64_t>(parallelThreads(), std::max(1, n / 4096)));
   auto inParts = [&](auto&& body) {
     parallelForBlocks(parts, 1, [&](int64_t part, int64_t, int64_t) {
       body(int64_t(n) * part / parts, int64_t(n) * (part + 1) / parts);
@@ -113,13 +113,11 @@ SparseMatrix assembleStiffness(const TetMesh& mesh, const TetGradients& gradient
 }
 }
 
-SparseMatrix cotangentStiffness(const TetMesh& mesh, const TetGeometry& geometry)
+SparseMatrix cotangentStiffness(const TetMesh& mesh, const TetGeometry&)
 {
-  return assembleStiffness(mesh,
-    [&](int64_t t, double& volume, Eigen::Matrix<double, 4, 3, Eigen::RowMajor>& gradients) {
-      volume = geometry.volumes[t];
-      gradients = geometry.barycentricGradients.middleRows<4>(4 * t);
-    });
+  // Reading the stored gradients back row by row is a random gather over #T x 96 bytes,
+  // slower than recomputing them (the same bits, see the header).
+  return cotangentStiffness(mesh, nullptr);
 }
 
 SparseMatrix cotangentStiffness(const TetMesh& mesh, int* degenerateTets)

@@ -14,7 +14,8 @@ namespace ht
 {
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-// #V by #V. Degenerate tets contribute nothing.
+// #V by #V. Degenerate tets contribute nothing. geometry must be computeTetGeometry(mesh);
+// the gradients are recomputed on the fly, bit for bit the ones it holds.
 SparseMatrix cotangentStiffness(const TetMesh& mesh, const TetGeometry& geometry);
 // The same matrix, bit for bit, from the mesh alone (gradients computed on the fly, no
 // TetGeometry kept); degenerateTets, when given, gets TetGeometry's count.

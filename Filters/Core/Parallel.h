@@ -14,9 +14,21 @@
 
 namespace ht
 {
-// Threads for the core's loops: HT_NUM_THREADS when set (>= 1), else the hardware's.
+namespace detail
+{
+inline std::atomic<int>& threadOverride()
+{
+  static std::atomic<int> value{ 0 };
+  return value;
+}
+}
+
+// Threads for the core's loops: setParallelThreads' value when set, else HT_NUM_THREADS
+// when set (>= 1), else the hardware's.
 inline int parallelThreads()
 {
+  if (const int forced = detail::threadOverride().load())
+    return forced;
   static const int threads = [] {
     if (const char* text = std::getenv("HT_NUM_THREADS"))
     {
@@ -27,6 +39,12 @@ inline int parallelThreads()
     return std::max(1, int(std::thread::hardware_concurrency()));
   }();
   return threads;
+}
+
+// Forces the thread count (tests, timing); 0 restores the default.
+inline void setParallelThreads(int threads)
+{
+  detail::threadOverride() = std::max(0, threads);
 }
 
 // Number of blocks of [0, count) of at most blockSize indices.
