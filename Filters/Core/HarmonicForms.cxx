@@ -3,6 +3,7 @@
 #include "SpatialOrder.h"
 
 #include <chrono>
+#include <future>
 #include <string>
 
 namespace ht
@@ -26,20 +27,14 @@ Status checkPatches(const std::vector<unsigned char>& masks, int onePatch, int z
       " patch has no vertex");
   return Status::success();
 }
-}
 
-Status solveHarmonicCoordinate(const TetMesh& mesh, const SparseMatrix& stiffness,
-  const std::vector<unsigned char>& patchMasks, int onePatch, int zeroPatch,
-  Eigen::VectorXd& potential, SolveInfo* info, const SolveOptions& options)
+// The Dirichlet data of a coordinate: 1 on onePatch, 0 on zeroPatch.
+void coordinateProblem(const std::vector<unsigned char>& patchMasks, int onePatch,
+  int zeroPatch, std::vector<char>& fixed, Eigen::VectorXd& values)
 {
-  if (Eigen::Index(patchMasks.size()) != mesh.points.rows())
-    return Status::failure("the patch masks do not match the mesh's vertex count");
-  Status ok = checkPatches(patchMasks, onePatch, zeroPatch);
-  if (!ok)
-    return ok;
-  const Eigen::Index n = mesh.points.rows();
-  std::vector<char> fixed(size_t(n), 0);
-  Eigen::VectorXd values = Eigen::VectorXd::Zero(n);
+  const Eigen::Index n = Eigen::Index(patchMasks.size());
+  fixed.assign(size_t(n), 0);
+  values = Eigen::VectorXd::Zero(n);
   for (Eigen::Index i = 0; i < n; ++i)
   {
     const unsigned char m = patchMasks[size_t(i)];
@@ -51,6 +46,21 @@ Status solveHarmonicCoordinate(const TetMesh& mesh, const SparseMatrix& stiffnes
     else if (m & (1u << zeroPatch))
       fixed[size_t(i)] = 1;
   }
+}
+}
+
+Status solveHarmonicCoordinate(const TetMesh& mesh, const SparseMatrix& stiffness,
+  const std::vector<unsigned char>& patchMasks, int onePatch, int zeroPatch,
+  Eigen::VectorXd& potential, SolveInfo* info, const SolveOptions& options)
+{
+  if (Eigen::Index(patchMasks.size()) != mesh.points.rows())
+    return Status::failure("the patch masks do not match the mesh's vertex count");
+  Status ok = checkPatches(patchMasks, onePatch, zeroPatch);
+  if (!ok)
+    return ok;
+  std::vector<char> fixed;
+  Eigen::VectorXd values;
+  coordinateProblem(patchMasks, onePatch, zeroPatch, fixed, values);
   return solveDirichlet(stiffness, fixed, values, Eigen::VectorXd(), potential, info, options);
 }
 
@@ -89,37 +99,54 @@ Status solveHarmonicForms(const TetMesh& mesh, const std::vector<unsigned char>&
   forms.assemblySeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  if (!reportProgress(progress, 0.1, "solve u"))
-    return Status::failure("cancelled");
+  // The three problems: u (1 on front, 0 on back), v (1 on left, 0 on right) and the
+  // exact correction f2 of w, with K (h + f2) = 0 off the top and bottom: its load is -K h.
+  // hypre runs on one core; the checks and the free-block extraction of the next problem
+  // (prepareDirichlet, no hypre call) run on the other meanwhile.
   Eigen::VectorXd u, v, h = Eigen::VectorXd::Zero(n), f2;
-  Status ok = solveHarmonicCoordinate(local, stiffness, masks, Front, Back, u, &forms.solveU,
-    options.solve);
-  if (!ok)
-    return Status::failure("solving u: " + ok.message);
-  if (!reportProgress(progress, 0.4, "solve v"))
-    return Status::failure("cancelled");
-  ok = solveHarmonicCoordinate(local, stiffness, masks, Left, Right, v, &forms.solveV,
-    options.solve);
-  if (!ok)
-    return Status::failure("solving v: " + ok.message);
-  if (!reportProgress(progress, 0.7, "solve w"))
-    return Status::failure("cancelled");
-
-  // omega2 = dh + df2 with K (h + f2) = 0 off the top and bottom: the load on f2 is -K h.
-  std::vector<char> fixed(size_t(n), 0);
+  std::vector<char> fixed[3];
+  Eigen::VectorXd values[3], load;
+  coordinateProblem(masks, Front, Back, fixed[0], values[0]);
+  coordinateProblem(masks, Left, Right, fixed[1], values[1]);
+  fixed[2].assign(size_t(n), 0);
+  values[2] = Eigen::VectorXd::Zero(n);
   for (Eigen::Index i = 0; i < n; ++i)
   {
     const unsigned char m = masks[size_t(i)];
     if (m & (1u << Top))
       h[i] = 1.0;
     if (m & ((1u << Top) | (1u << Bottom)))
-      fixed[size_t(i)] = 1;
+      fixed[2][size_t(i)] = 1;
   }
-  const Eigen::VectorXd load = -(stiffness * h);
-  ok = solveDirichlet(
-    stiffness, fixed, Eigen::VectorXd::Zero(n), load, f2, &forms.solveW, options.solve);
-  if (!ok)
-    return Status::failure("solving the exact correction of w: " + ok.message);
+  PreparedDirichlet prepared[3];
+  auto prepare = [&](int k) {
+    if (k == 2)
+      load = -(stiffness * h);
+    prepareDirichlet(stiffness, fixed[k], values[k], k == 2 ? load : Eigen::VectorXd(),
+      prepared[k], options.solve);
+  };
+  auto ahead = [&](int k) { return std::async(std::launch::async, prepare, k); };
+  SolveInfo* infos[3] = { &forms.solveU, &forms.solveV, &forms.solveW };
+  Eigen::VectorXd* solutions[3] = { &u, &v, &f2 };
+  const char* names[3] = { "solving u: ", "solving v: ", "solving the exact correction of w: " };
+  const char* stages[3] = { "solve u", "solve v", "solve w" };
+  const double fractions[3] = { 0.1, 0.4, 0.7 };
+  prepare(0);
+  std::future<void> next;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (next.valid())
+      next.get();
+    if (!reportProgress(progress, fractions[k], stages[k]))
+      return Status::failure("cancelled");
+    if (k < 2)
+      next = ahead(k + 1); // joined by the next pass or by the future's destructor
+    const Status ok = solvePreparedDirichlet(
+      prepared[k], *solutions[k], infos[k], options.solve, k > 0);
+    if (!ok)
+      return Status::failure(names[k] + ok.message);
+    prepared[k] = PreparedDirichlet(); // free the block before the next one is solved
+  }
   // Back to the mesh's vertex order.
   for (Eigen::VectorXd* x : { &forms.u, &forms.v, &forms.h, &forms.f2 })
     x->resize(n);

@@ -391,57 +391,99 @@ bool linearSolverAvailable(LinearSolver solver)
   return false;
 }
 
-Status solveDirichlet(const SparseMatrix& stiffness, const std::vector<char>& isFixed,
-  const Eigen::VectorXd& values, const Eigen::VectorXd& load, Eigen::VectorXd& solution,
-  SolveInfo* info, const SolveOptions& options)
+struct PreparedDirichlet::Data
+{
+  Status status;
+  LinearSolver backend = LinearSolver::Automatic;
+  int freeCount = 0;
+  std::vector<int> freeIndex; // #V, -1 on fixed vertices
+  Eigen::VectorXd values;     // #V, the solution on fixed vertices
+  FreeSystem system;
+  double seconds = 0;
+};
+
+Status prepareDirichlet(const SparseMatrix& stiffness, const std::vector<char>& isFixed,
+  const Eigen::VectorXd& values, const Eigen::VectorXd& load, PreparedDirichlet& prepared,
+  const SolveOptions& options)
 {
   const auto start = Clock::now();
+  prepared.data = std::make_shared<PreparedDirichlet::Data>();
+  PreparedDirichlet::Data& d = *prepared.data;
+  auto fail = [&](const std::string& message) {
+    d.status = Status::failure(message);
+    d.seconds = secondsSince(start);
+    return d.status;
+  };
   const Eigen::Index n = stiffness.rows();
   if (stiffness.cols() != n || Eigen::Index(isFixed.size()) != n || values.size() != n ||
     (load.size() != 0 && load.size() != n))
-    return Status::failure("solveDirichlet: sizes of the matrix, the fixed flags, the values "
-                           "and the load disagree");
-  std::vector<int> freeIndex(size_t(n), -1);
-  int freeCount = 0;
+    return fail("solveDirichlet: sizes of the matrix, the fixed flags, the values "
+                "and the load disagree");
+  d.freeIndex.assign(size_t(n), -1);
   for (Eigen::Index i = 0; i < n; ++i)
     if (!isFixed[size_t(i)])
-      freeIndex[size_t(i)] = freeCount++;
-  if (freeCount == n)
-    return Status::failure(
-      "solveDirichlet: no vertex is fixed, the problem has no unique solution");
+      d.freeIndex[size_t(i)] = d.freeCount++;
+  if (d.freeCount == n)
+    return fail("solveDirichlet: no vertex is fixed, the problem has no unique solution");
   for (Eigen::Index i = 0; i < n; ++i)
     if (isFixed[size_t(i)] && !std::isfinite(values[i]))
-      return Status::failure("solveDirichlet: a fixed value is not finite");
-  const LinearSolver backend = chooseBackend(options, freeCount);
-  if (!linearSolverAvailable(backend))
-    return Status::failure(std::string("solveDirichlet: the ") + linearSolverName(backend) +
+      return fail("solveDirichlet: a fixed value is not finite");
+  d.backend = chooseBackend(options, d.freeCount);
+  if (!linearSolverAvailable(d.backend))
+    return fail(std::string("solveDirichlet: the ") + linearSolverName(d.backend) +
       " backend is not compiled in");
-  if (backend == LinearSolver::Hypre && !(options.tolerance > 0 && options.maxIterations > 0))
-    return Status::failure("solveDirichlet: the iterative tolerance and iteration limit must "
-                           "be positive");
-
-  solution = values;
+  if (d.backend == LinearSolver::Hypre && !(options.tolerance > 0 && options.maxIterations > 0))
+    return fail("solveDirichlet: the iterative tolerance and iteration limit must be positive");
+  d.values = values;
   for (Eigen::Index i = 0; i < n; ++i)
     if (!isFixed[size_t(i)])
-      solution[i] = 0;
+      d.values[i] = 0;
+  if (d.freeCount > 0)
+  {
+    extractFreeSystem(stiffness, d.freeIndex, d.freeCount, values, load, d.system);
+    if (!d.system.rhs.allFinite() ||
+      !Eigen::Map<const Eigen::VectorXd>(
+        d.system.entries.data(), Eigen::Index(d.system.entries.size()))
+         .allFinite())
+      return fail("solveDirichlet: the load or the matrix is not finite");
+    const int unanchored = countUnanchoredFreeVertices(d.system);
+    if (unanchored > 0)
+      return fail("solveDirichlet: " + std::to_string(unanchored) +
+        " free vertices are connected to no fixed vertex, the problem has no unique solution");
+  }
+  d.status = Status::success();
+  d.seconds = secondsSince(start);
+  return d.status;
+}
+
+Status solvePreparedDirichlet(const PreparedDirichlet& prepared, Eigen::VectorXd& solution,
+  SolveInfo* info, const SolveOptions& options, bool preparedAhead)
+{
+  const auto start = Clock::now();
   SolveInfo local;
   SolveInfo& report = info ? *info : local;
   report = SolveInfo();
+  if (!prepared.data)
+    return Status::failure("solveDirichlet: the problem was not prepared");
+  const PreparedDirichlet::Data& d = *prepared.data;
+  report.prepareSeconds = d.seconds;
+  report.preparedAhead = preparedAhead;
+  // Times as if the preparation had run inside this call, unless it ran ahead.
+  const auto origin =
+    preparedAhead ? start : start - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(d.seconds));
+  if (!d.status)
+    return d.status;
+  const FreeSystem& system = d.system;
+  const LinearSolver backend = d.backend;
+  const Eigen::Index n = Eigen::Index(d.freeIndex.size());
+  solution = d.values;
   report.backend = backend;
-  report.freeVertices = freeCount;
-  if (freeCount == 0)
+  report.freeVertices = d.freeCount;
+  if (d.freeCount == 0)
+  {
+    report.seconds = secondsSince(origin);
     return Status::success();
-
-  FreeSystem system;
-  extractFreeSystem(stiffness, freeIndex, freeCount, values, load, system);
-  if (!system.rhs.allFinite() ||
-    !Eigen::Map<const Eigen::VectorXd>(system.entries.data(), Eigen::Index(system.entries.size()))
-       .allFinite())
-    return Status::failure("solveDirichlet: the load or the matrix is not finite");
-  const int unanchored = countUnanchoredFreeVertices(system);
-  if (unanchored > 0)
-    return Status::failure("solveDirichlet: " + std::to_string(unanchored) +
-      " free vertices are connected to no fixed vertex, the problem has no unique solution");
+  }
 
   Eigen::VectorXd x;
   Status ok;
@@ -450,19 +492,19 @@ Status solveDirichlet(const SparseMatrix& stiffness, const std::vector<char>& is
     case LinearSolver::Hypre:
       report.solver = "hypre-boomeramg-pcg";
 #ifdef HT_HAVE_HYPRE
-      ok = solveHypre(system, options, x, report, start);
+      ok = solveHypre(system, options, x, report, origin);
 #endif
       break;
     case LinearSolver::Cholmod:
       report.solver = "cholmod-supernodal";
 #ifdef HT_HAVE_CHOLMOD
       ok = solveDirect<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Upper>>(
-        system, x, report, start);
+        system, x, report, origin);
 #endif
       break;
     default:
       report.solver = "eigen-simplicial-ldlt";
-      ok = solveDirect<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Upper>>(system, x, report, start);
+      ok = solveDirect<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Upper>>(system, x, report, origin);
       break;
   }
   if (!ok)
@@ -471,13 +513,22 @@ Status solveDirichlet(const SparseMatrix& stiffness, const std::vector<char>& is
     return Status::failure(
       "solveDirichlet (" + std::string(report.solver) + "): the solution is not finite");
   for (Eigen::Index i = 0; i < n; ++i)
-    if (!isFixed[size_t(i)])
-      solution[i] = x[freeIndex[size_t(i)]];
+    if (d.freeIndex[size_t(i)] >= 0)
+      solution[i] = x[d.freeIndex[size_t(i)]];
 
   const double scale = system.rhs.norm();
   const double residual = (system.matrix() * x - system.rhs).norm();
   report.relativeResidual = scale > 0 ? residual / scale : residual;
-  report.seconds = secondsSince(start);
+  report.seconds = secondsSince(origin);
   return Status::success();
+}
+
+Status solveDirichlet(const SparseMatrix& stiffness, const std::vector<char>& isFixed,
+  const Eigen::VectorXd& values, const Eigen::VectorXd& load, Eigen::VectorXd& solution,
+  SolveInfo* info, const SolveOptions& options)
+{
+  PreparedDirichlet prepared;
+  prepareDirichlet(stiffness, isFixed, values, load, prepared, options);
+  return solvePreparedDirichlet(prepared, solution, info, options);
 }
 }

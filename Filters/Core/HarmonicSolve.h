@@ -14,6 +14,7 @@
 #include "CotangentStiffness.h"
 #include "Status.h"
 
+#include <memory>
 #include <vector>
 
 namespace ht
@@ -69,6 +70,10 @@ struct SolveInfo
   double relativeResidual = 0; // ||K_ff x_f - b_f|| / ||b_f||
   double setupSeconds = 0;     // free-block extraction, checks, factorization / AMG setup
   double seconds = 0;          // the whole call
+  // Of seconds: the checks and the free-block extraction (prepareDirichlet). Not counted
+  // in seconds when the problem was prepared ahead (on another thread, see below).
+  double prepareSeconds = 0;
+  bool preparedAhead = false;
 };
 
 // stiffness: #V by #V, symmetric; isFixed: #V flags; values: #V, read on fixed vertices
@@ -79,4 +84,20 @@ struct SolveInfo
 Status solveDirichlet(const SparseMatrix& stiffness, const std::vector<char>& isFixed,
   const Eigen::VectorXd& values, const Eigen::VectorXd& load, Eigen::VectorXd& solution,
   SolveInfo* info = nullptr, const SolveOptions& options = {});
+
+// solveDirichlet in two steps: prepareDirichlet does the checks and extracts the free
+// block (no solver call: it may run on another thread while a solve runs, which is how
+// solveHarmonicForms uses the second core), solvePreparedDirichlet solves it. The
+// stiffness must outlive neither: the prepared problem holds its own copy of the block.
+struct PreparedDirichlet
+{
+  struct Data;
+  std::shared_ptr<Data> data;
+};
+Status prepareDirichlet(const SparseMatrix& stiffness, const std::vector<char>& isFixed,
+  const Eigen::VectorXd& values, const Eigen::VectorXd& load, PreparedDirichlet& prepared,
+  const SolveOptions& options = {});
+// preparedAhead: report the preparation as overlapped (not in SolveInfo::seconds).
+Status solvePreparedDirichlet(const PreparedDirichlet& prepared, Eigen::VectorXd& solution,
+  SolveInfo* info = nullptr, const SolveOptions& options = {}, bool preparedAhead = false);
 }
