@@ -3,7 +3,7 @@
 // solver backend, and the whole solveHarmonicForms + integrateToCuboid. Prints JSON.
 //
 //   solver_bench surface.obj [--target N] [--repeat R] [--masks slabs|dominant]
-//     [--order tetgen|morton|random] [--backends hypre,cholmod,eigen-ldlt,automatic]
+//     [--order tetgen|morton|random] [--backends hypre,cholmod,eigen-ldlt,eigen-cg,automatic]
 //     [--reference cholmod|eigen-ldlt|none] [--cache tets.bin] [--no-pipeline]
 //     [--volume mesh.bin] (the pipeline's own tet mesh and PatchMask, written from a
 //     parameterize volume.vtu by bench/export_volume.py; replaces the surface and masks)
@@ -17,6 +17,8 @@
 #include "HarmonicForms.h"
 #include "HarmonicSolve.h"
 #include "Tetrahedralize.h"
+
+#include <Eigen/IterativeLinearSolvers>
 
 #include <algorithm>
 #include <chrono>
@@ -358,8 +360,64 @@ struct HypreParameter
   }
 };
 
+// Eigen's conjugate gradients with the diagonal (Jacobi) preconditioner on the free block,
+// the same stopping rule as hypre (||r|| / ||b|| <= tolerance); single-threaded here
+// (solver_bench is built without OpenMP). A comparison only: not a library backend.
+ht::Status eigenConjugateGradients(const ht::SparseMatrix& K, const std::vector<char>& fixed,
+  const Eigen::VectorXd& values, const Eigen::VectorXd& load, double tolerance,
+  Eigen::VectorXd& solution, ht::SolveInfo& info)
+{
+  const auto start = Clock::now();
+  const Eigen::Index n = K.rows();
+  std::vector<int> index(size_t(n), -1);
+  int m = 0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!fixed[size_t(i)])
+      index[size_t(i)] = m++;
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(m);
+  for (Eigen::Index j = 0; j < n; ++j)
+  {
+    const int c = index[size_t(j)];
+    if (c < 0)
+      continue;
+    if (load.size() == n)
+      b[c] += load[j];
+    for (ht::SparseMatrix::InnerIterator it(K, j); it; ++it)
+    {
+      const int r = index[size_t(it.row())];
+      if (r >= 0)
+        entries.emplace_back(r, c, it.value());
+      else
+        b[c] -= it.value() * values[it.row()];
+    }
+  }
+  ht::SparseMatrix A(m, m);
+  A.setFromTriplets(entries.begin(), entries.end());
+  Eigen::ConjugateGradient<ht::SparseMatrix, Eigen::Lower | Eigen::Upper> cg;
+  cg.setTolerance(tolerance);
+  cg.setMaxIterations(100000);
+  cg.compute(A);
+  info = ht::SolveInfo();
+  info.solver = "eigen-cg-jacobi";
+  info.freeVertices = m;
+  info.setupSeconds = secondsSince(start);
+  const Eigen::VectorXd x = cg.solve(b);
+  info.iterations = int(cg.iterations());
+  info.relativeResidual = (A * x - b).norm() / b.norm();
+  solution = values;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (index[size_t(i)] >= 0)
+      solution[i] = x[index[size_t(i)]];
+  info.seconds = secondsSince(start);
+  return cg.info() == Eigen::Success ? ht::Status::success()
+                                     : ht::Status::failure("Eigen CG did not converge");
+}
+
 ht::LinearSolver parseBackend(const std::string& name)
 {
+  if (name == "eigen-cg")
+    return ht::LinearSolver::Automatic; // handled by name in main
   for (ht::LinearSolver s : { ht::LinearSolver::Hypre, ht::LinearSolver::Cholmod,
          ht::LinearSolver::EigenLDLT, ht::LinearSolver::Automatic })
     if (name == ht::linearSolverName(s))
@@ -540,6 +598,7 @@ int main(int argc, char** argv)
   bool firstHypre = true;
   for (const auto& backendName : split(backends))
   {
+    const bool eigenCg = backendName == "eigen-cg";
     const ht::LinearSolver backend = parseBackend(backendName);
     if (!ht::linearSolverAvailable(backend))
       continue;
@@ -585,8 +644,10 @@ int main(int argc, char** argv)
         for (int r = 0; r < repeat; ++r)
         {
           const double cpu = cpuSeconds();
-          ok = ht::solveDirichlet(
-            K, problems[p].fixed, problems[p].values, problems[p].load, x, &info, o);
+          ok = eigenCg ? eigenConjugateGradients(K, problems[p].fixed, problems[p].values,
+                           problems[p].load, o.tolerance, x, info)
+                       : ht::solveDirichlet(
+                           K, problems[p].fixed, problems[p].values, problems[p].load, x, &info, o);
           bestCpu = std::min(bestCpu, cpuSeconds() - cpu);
           if (!ok)
             failure = ok.message;

@@ -246,8 +246,14 @@ std::string shortNumber(double x)
 //   smoother l1-GS (default) / hybrid sym. GS (6) / Chebyshev (16): 1.30 / 1.48 / 1.64 s
 //   aggressive interpolation multipass (4) / 2-stage ext+i (5, 6): 1.55 / 2.48, 2.39 s
 //   PMIS + ext+e (8, 18) / HMIS + ext+i (10, 6): 1.44 / 1.63 s (25 / 23 iterations)
-// TetGen's vertex order is already local: renumbering by a Morton curve gained nothing
-// (a random order costs ~30%), so the free vertices keep the mesh's order.
+// The free vertices keep the order of the matrix given. TetGen's order is not local
+// (consecutive vertices of armadillo are 40x farther apart than in Morton order), and
+// solveHarmonicForms renumbers along a Morton curve first (SpatialOrder.h): on the
+// pipeline's armadillo mesh (95,792 vertices, real partition) u + v + w took 1.19 s in
+// TetGen's order and 0.84 s in Morton order (setup 0.20 -> 0.12 s per system).
+// One hierarchy for the three systems does not pay (same mesh, bench/solver_bench's
+// numbers in docs/decisions.md): the hierarchy of u preconditioning v and w took 140-175
+// PCG iterations instead of 23-24, the Neumann matrix K + eps diag(K) 64-105.
 // Accuracy: max |x - x_cholmod| was 4-7x the tolerance (93k and 297k vertices) and up to
 // 21x with dominant-axis patches; 1e-10 keeps it below 3e-9.
 Status solveHypre(const FreeSystem& system, const SolveOptions& options, Eigen::VectorXd& x,

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <vector>
+
+#include "Parallel.h"
 
 namespace ht
 {
@@ -33,58 +36,87 @@ MapQuality measureMapQuality(const TetMesh& source, const Points& image,
     orientation->assign(size_t(nt), 0);
   if (jacobian)
     jacobian->setZero(nt);
+  orientation3d(source.points.data(), source.points.data(), source.points.data(),
+    source.points.data()); // the predicates' one-time initialization, before the threads
+  // Per-tet work on the core's threads, per-block partial results combined in block order
+  // (the same figures on any number of threads).
+  struct Partial
+  {
+    double minJ = std::numeric_limits<double>::infinity(), sumJV = 0, sumV = 0;
+    double minM = std::numeric_limits<double>::infinity(), maxM = 0, sumM = 0;
+    int positive = 0, flatByConstruction = 0, degenerateSource = 0, inverted = 0, flatImage = 0;
+  };
+  const int64_t block = 16384;
+  std::vector<Partial> partial(size_t(parallelBlocks(nt, block)));
+  std::vector<double> dets(size_t(nt), 0.0);
+  parallelForBlocks(nt, block, [&](int64_t b, int64_t begin, int64_t end) {
+    Partial& r = partial[size_t(b)];
+    for (int64_t t = begin; t < end; ++t)
+    {
+      const auto& tet = source.tets.row(t);
+      if (patchMasks)
+      {
+        unsigned char shared = 0xff;
+        for (int k = 0; k < 4; ++k)
+          shared &= (*patchMasks)[size_t(tet[k])];
+        r.flatByConstruction += shared != 0;
+      }
+      const int sourceSign = orientation3d(&source.points(tet[0], 0), &source.points(tet[1], 0),
+        &source.points(tet[2], 0), &source.points(tet[3], 0));
+      const int imageSign = orientation3d(&image(tet[0], 0), &image(tet[1], 0),
+        &image(tet[2], 0), &image(tet[3], 0));
+      if (sourceSign == 0)
+      {
+        ++r.degenerateSource;
+        continue;
+      }
+      const int relative = sourceSign * imageSign;
+      if (orientation)
+        (*orientation)[size_t(t)] = static_cast<signed char>(relative);
+      r.inverted += relative < 0;
+      r.flatImage += relative == 0;
+
+      Eigen::Matrix3d x, p; // columns: edge vectors from vertex 0
+      for (int k = 0; k < 3; ++k)
+      {
+        x.col(k) = (source.points.row(tet[k + 1]) - source.points.row(tet[0])).transpose();
+        p.col(k) = (image.row(tet[k + 1]) - image.row(tet[0])).transpose();
+      }
+      const double volume = std::abs(x.determinant()) / 6.0;
+      const Eigen::Matrix3d J = p * x.inverse();
+      const double det = J.determinant();
+      dets[size_t(t)] = det;
+      if (jacobian)
+        (*jacobian)[t] = det;
+      r.minJ = std::min(r.minJ, det);
+      r.sumJV += det * volume;
+      r.sumV += volume;
+      if (relative > 0 && det > 0)
+      {
+        const double mips = J.squaredNorm() / std::cbrt(det * det);
+        r.minM = std::min(r.minM, mips);
+        r.maxM = std::max(r.maxM, mips);
+        r.sumM += mips;
+        ++r.positive;
+      }
+    }
+  });
   double minJ = std::numeric_limits<double>::infinity(), sumJV = 0, sumV = 0;
   double minM = std::numeric_limits<double>::infinity(), maxM = 0, sumM = 0;
   int positive = 0;
-  std::vector<double> dets(size_t(nt), 0.0);
-  for (Eigen::Index t = 0; t < nt; ++t)
+  for (const Partial& r : partial)
   {
-    const auto& tet = source.tets.row(t);
-    if (patchMasks)
-    {
-      unsigned char shared = 0xff;
-      for (int k = 0; k < 4; ++k)
-        shared &= (*patchMasks)[size_t(tet[k])];
-      q.flatByConstruction += shared != 0;
-    }
-    const int sourceSign = orientation3d(&source.points(tet[0], 0), &source.points(tet[1], 0),
-      &source.points(tet[2], 0), &source.points(tet[3], 0));
-    const int imageSign = orientation3d(&image(tet[0], 0), &image(tet[1], 0),
-      &image(tet[2], 0), &image(tet[3], 0));
-    if (sourceSign == 0)
-    {
-      ++q.degenerateSource;
-      continue;
-    }
-    const int relative = sourceSign * imageSign;
-    if (orientation)
-      (*orientation)[size_t(t)] = static_cast<signed char>(relative);
-    q.inverted += relative < 0;
-    q.flatImage += relative == 0;
-
-    Eigen::Matrix3d x, p; // columns: edge vectors from vertex 0
-    for (int k = 0; k < 3; ++k)
-    {
-      x.col(k) = (source.points.row(tet[k + 1]) - source.points.row(tet[0])).transpose();
-      p.col(k) = (image.row(tet[k + 1]) - image.row(tet[0])).transpose();
-    }
-    const double volume = std::abs(x.determinant()) / 6.0;
-    const Eigen::Matrix3d J = p * x.inverse();
-    const double det = J.determinant();
-    dets[size_t(t)] = det;
-    if (jacobian)
-      (*jacobian)[t] = det;
-    minJ = std::min(minJ, det);
-    sumJV += det * volume;
-    sumV += volume;
-    if (relative > 0 && det > 0)
-    {
-      const double mips = J.squaredNorm() / std::cbrt(det * det);
-      minM = std::min(minM, mips);
-      maxM = std::max(maxM, mips);
-      sumM += mips;
-      ++positive;
-    }
+    minJ = std::min(minJ, r.minJ);
+    sumJV += r.sumJV;
+    sumV += r.sumV;
+    minM = std::min(minM, r.minM);
+    maxM = std::max(maxM, r.maxM);
+    sumM += r.sumM;
+    positive += r.positive;
+    q.flatByConstruction += r.flatByConstruction;
+    q.degenerateSource += r.degenerateSource;
+    q.inverted += r.inverted;
+    q.flatImage += r.flatImage;
   }
   q.minJacobian = std::isfinite(minJ) ? minJ : 0.0;
   q.meanJacobian = sumV > 0 ? sumJV / sumV : 0.0;
