@@ -82,20 +82,24 @@ Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> tetEdges(const Tets& tets
         const auto [low, high] = std::minmax(tets(t, a), tets(t, b));
         other[size_t(fill[size_t(low)]++)] = high;
       }
-  size_t count = 0;
-  std::vector<int> unique(size_t(vertexCount) + 1, 0); // bucket ends after deduplication
+  // The buckets are independent: sorted, deduplicated and written out on the threads.
+  std::vector<int64_t> offset(size_t(vertexCount) + 1, 0); // output rows, after dedup
+  parallelFor(vertexCount, 8192, [&](int64_t begin, int64_t end) {
+    for (int64_t v = begin; v < end; ++v)
+    {
+      auto first = other.begin() + start[size_t(v)], last = other.begin() + start[size_t(v) + 1];
+      std::sort(first, last);
+      offset[size_t(v) + 1] = std::unique(first, last) - first;
+    }
+  });
   for (int v = 0; v < vertexCount; ++v)
-  {
-    auto first = other.begin() + start[size_t(v)], last = other.begin() + start[size_t(v) + 1];
-    std::sort(first, last);
-    unique[size_t(v)] = int(std::unique(first, last) - first);
-    count += size_t(unique[size_t(v)]);
-  }
-  Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> result(Eigen::Index(count), 2);
-  Eigen::Index row = 0;
-  for (int v = 0; v < vertexCount; ++v)
-    for (int k = 0; k < unique[size_t(v)]; ++k, ++row)
-      result.row(row) << v, other[size_t(start[size_t(v)] + k)];
+    offset[size_t(v) + 1] += offset[size_t(v)];
+  Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> result(Eigen::Index(offset.back()), 2);
+  parallelFor(vertexCount, 8192, [&](int64_t begin, int64_t end) {
+    for (int64_t v = begin; v < end; ++v)
+      for (int64_t k = 0; k < offset[size_t(v) + 1] - offset[size_t(v)]; ++k)
+        result.row(Eigen::Index(offset[size_t(v)] + k)) << int(v), other[size_t(start[size_t(v)] + k)];
+  });
   return result;
 }
 }

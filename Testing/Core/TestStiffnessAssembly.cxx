@@ -183,3 +183,27 @@ TEST(StiffnessAssembly, FusedFrameIntegralsMatchGradientArrays)
   }
   ht::setParallelThreads(0);
 }
+
+TEST(StiffnessAssembly, TetEdgesAreTheSortedUniquePairsOnAnyThreadCount)
+{
+  const ht::TetMesh& mesh = ballMesh();
+  std::vector<std::pair<int, int>> pairs;
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b)
+        pairs.emplace_back(std::minmax(mesh.tets(t, a), mesh.tets(t, b)));
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  for (int threads : { 1, 2 })
+  {
+    ht::setParallelThreads(threads);
+    const auto edges = ht::tetEdges(mesh.tets);
+    ASSERT_EQ(size_t(edges.rows()), pairs.size());
+    for (size_t e = 0; e < pairs.size(); ++e)
+    {
+      ASSERT_EQ(edges(Eigen::Index(e), 0), pairs[e].first);
+      ASSERT_EQ(edges(Eigen::Index(e), 1), pairs[e].second);
+    }
+  }
+  ht::setParallelThreads(0);
+}
