@@ -32,5 +32,13 @@ for n in 90000 300000 1000000; do
   "$cli" bench --input "$data/armadillo.obj" --target-vertices $n --repeat $([ $n -ge 1000000 ] && echo 1 || echo $repeat) \
     --output "$out/armadillo-$n.json" || echo "bench: armadillo at $n failed"
 done
+# The linear solvers on the same matrices: the pipeline's own armadillo mesh and partition.
+"$cli" parameterize --input "$data/armadillo.obj" --output "$out/armadillo-volume" > /dev/null &&
+  /usr/bin/python3 "$root/bench/export_volume.py" "$out/armadillo-volume/volume.vtu" "$out/armadillo.bin" &&
+  for order in morton tetgen; do
+    "$root/build/bin/solver_bench" - --volume "$out/armadillo.bin" --repeat 1 --order $order \
+      --backends hypre,cholmod,eigen-ldlt,eigen-cg --reference cholmod --no-pipeline \
+      > "$out/solvers-armadillo-$order.json" || echo "bench: solver comparison ($order) failed"
+  done
 /usr/bin/python3 "$root/bench/summarize.py" "$out" > "$out/summary.md"
 cat "$out/summary.md"

@@ -6,7 +6,7 @@ import sys
 
 rows = []
 for path in sorted(glob.glob(os.path.join(sys.argv[1], "*.json"))):
-    if path.endswith("quick.json"):
+    if path.endswith("quick.json") or os.path.basename(path).startswith("solvers-"):
         continue
     r = json.load(open(path))
     s = r["seconds"]
@@ -29,3 +29,16 @@ if transfers:
     print("|---|---|---|---|")
     for row in transfers:
         print(f"| {row[0]} | {row[16]} | {row[17]:.3g} | {row[18]:.3g} |")
+
+solver_files = sorted(glob.glob(os.path.join(sys.argv[1], "solvers-*.json")))
+if solver_files:
+    print()
+    print("| solver comparison | vertices | order | backend | u + v + w s | iterations | max error vs CHOLMOD |")
+    print("|---|---|---|---|---|---|---|")
+    for path in solver_files:
+        r = json.load(open(path))
+        for run in r["runs"]:
+            solves = run["solves"].values()
+            print(f"| {os.path.basename(path)[:-5]} | {r['vertices']} | {r['order']} | {run['backend']} | "
+                  f"{run['total_seconds']:.3g} | {' / '.join(str(v['iterations']) for v in solves)} | "
+                  f"{max(v['max_error'] or 0 for v in solves):.2g} |")
