@@ -15,6 +15,7 @@ option(HT_BUILD_TESTING "Build the tests" ON)
 # A libFuzzer target (Testing/Fuzz); needs clang. Instruments everything of ours for
 # coverage (-fsanitize=fuzzer-no-link); use with HT_SANITIZE=address,undefined.
 option(HT_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+option(HT_BUILD_BENCH "Build the timing programs of bench/ (solver_bench; not tests)" ON)
 set(HT_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder with the real test meshes (tests using them are skipped when it is absent)")
 
@@ -43,6 +44,9 @@ find_package(TetGen REQUIRED)
 find_package(Cholmod)
 
 add_subdirectory(Filters/Core)
+if (HT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif ()
 
 if (HT_BUILD_TESTING)
   enable_testing()

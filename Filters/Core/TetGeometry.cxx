@@ -1,5 +1,7 @@
 #include "TetGeometry.h"
 
+#include "Parallel.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -8,40 +10,33 @@
 
 namespace ht
 {
+double degenerateVolume(const TetMesh& mesh)
+{
+  double diagonal = 0;
+  if (mesh.points.rows() > 0)
+    diagonal = (mesh.points.colwise().maxCoeff() - mesh.points.colwise().minCoeff()).norm();
+  return 1e-14 * diagonal * diagonal * diagonal;
+}
+
 TetGeometry computeTetGeometry(const TetMesh& mesh)
 {
   TetGeometry g;
   const Eigen::Index nt = mesh.tets.rows();
   g.volumes.resize(nt);
-  g.barycentricGradients.setZero(4 * nt, 3);
-  double diagonal = 0;
-  if (mesh.points.rows() > 0)
-    diagonal = (mesh.points.colwise().maxCoeff() - mesh.points.colwise().minCoeff()).norm();
-  const double tiny = 1e-14 * diagonal * diagonal * diagonal;
-  for (Eigen::Index t = 0; t < nt; ++t)
-  {
-    const Eigen::RowVector3d a = mesh.points.row(mesh.tets(t, 0));
-    Eigen::Matrix3d edges; // rows: b-a, c-a, d-a
-    for (int k = 0; k < 3; ++k)
-      edges.row(k) = mesh.points.row(mesh.tets(t, k + 1)) - a;
-    const double det = edges.determinant();
-    g.volumes[t] = det / 6.0;
-    if (std::abs(g.volumes[t]) <= tiny)
+  g.barycentricGradients.resize(4 * nt, 3);
+  const double tiny = degenerateVolume(mesh);
+  std::vector<int> degenerate(size_t(parallelBlocks(nt, 16384)), 0);
+  parallelForBlocks(nt, 16384, [&](int64_t block, int64_t begin, int64_t end) {
+    Eigen::Matrix<double, 4, 3, Eigen::RowMajor> gradients;
+    for (int64_t t = begin; t < end; ++t)
     {
-      ++g.degenerateTets;
-      continue;
+      if (!tetBarycentricGradients(mesh, t, tiny, g.volumes[t], gradients))
+        ++degenerate[size_t(block)];
+      g.barycentricGradients.middleRows<4>(4 * t) = gradients;
     }
-    // The gradients of barycentric coordinates 1..3 are the columns of edges^{-1};
-    // the gradient of coordinate 0 is minus their sum.
-    const Eigen::Matrix3d inverse = edges.inverse();
-    Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
-    for (int k = 0; k < 3; ++k)
-    {
-      g.barycentricGradients.row(4 * t + k + 1) = inverse.col(k).transpose();
-      sum += inverse.col(k).transpose();
-    }
-    g.barycentricGradients.row(4 * t) = -sum;
-  }
+  });
+  for (int d : degenerate)
+    g.degenerateTets += d;
   return g;
 }
 
@@ -50,13 +45,15 @@ Points tetGradients(const TetMesh& mesh, const TetGeometry& geometry,
 {
   const Eigen::Index nt = mesh.tets.rows();
   Points gradients(nt, 3);
-  for (Eigen::Index t = 0; t < nt; ++t)
-  {
-    Eigen::RowVector3d g = Eigen::RowVector3d::Zero();
-    for (int k = 0; k < 4; ++k)
-      g += vertexValues[mesh.tets(t, k)] * geometry.barycentricGradients.row(4 * t + k);
-    gradients.row(t) = g;
-  }
+  parallelFor(nt, 16384, [&](int64_t begin, int64_t end) {
+    for (int64_t t = begin; t < end; ++t)
+    {
+      Eigen::RowVector3d g = Eigen::RowVector3d::Zero();
+      for (int k = 0; k < 4; ++k)
+        g += vertexValues[mesh.tets(t, k)] * geometry.barycentricGradients.row(4 * t + k);
+      gradients.row(t) = g;
+    }
+  });
   return gradients;
 }
 
@@ -85,20 +82,24 @@ Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> tetEdges(const Tets& tets
         const auto [low, high] = std::minmax(tets(t, a), tets(t, b));
         other[size_t(fill[size_t(low)]++)] = high;
       }
-  size_t count = 0;
-  std::vector<int> unique(size_t(vertexCount) + 1, 0); // bucket ends after deduplication
+  // The buckets are independent: sorted, deduplicated and written out on the threads.
+  std::vector<int64_t> offset(size_t(vertexCount) + 1, 0); // output rows, after dedup
+  parallelFor(vertexCount, 8192, [&](int64_t begin, int64_t end) {
+    for (int64_t v = begin; v < end; ++v)
+    {
+      auto first = other.begin() + start[size_t(v)], last = other.begin() + start[size_t(v) + 1];
+      std::sort(first, last);
+      offset[size_t(v) + 1] = std::unique(first, last) - first;
+    }
+  });
   for (int v = 0; v < vertexCount; ++v)
-  {
-    auto first = other.begin() + start[size_t(v)], last = other.begin() + start[size_t(v) + 1];
-    std::sort(first, last);
-    unique[size_t(v)] = int(std::unique(first, last) - first);
-    count += size_t(unique[size_t(v)]);
-  }
-  Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> result(Eigen::Index(count), 2);
-  Eigen::Index row = 0;
-  for (int v = 0; v < vertexCount; ++v)
-    for (int k = 0; k < unique[size_t(v)]; ++k, ++row)
-      result.row(row) << v, other[size_t(start[size_t(v)] + k)];
+    offset[size_t(v) + 1] += offset[size_t(v)];
+  Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> result(Eigen::Index(offset.back()), 2);
+  parallelFor(vertexCount, 8192, [&](int64_t begin, int64_t end) {
+    for (int64_t v = begin; v < end; ++v)
+      for (int64_t k = 0; k < offset[size_t(v) + 1] - offset[size_t(v)]; ++k)
+        result.row(Eigen::Index(offset[size_t(v)] + k)) << int(v), other[size_t(start[size_t(v)] + k)];
+  });
   return result;
 }
 }
