@@ -10,6 +10,11 @@
 #include <future>
 #include <memory>
 #include <sstream>
+#include <csetjmp>
+#include <csignal>
+#include <mutex>
+#include <setjmp.h>
+#include <signal.h>
 #include <thread>
 #include <vector>
 
@@ -79,6 +84,68 @@ void fillInput(const SurfaceMesh& surface, tetgenio& in)
   }
 }
 
+// TetGen 1.5 as Debian builds it keeps its assert()s, and some degenerate inputs trip
+// one (e.g. `nonconvex' in finddirection during segment recovery, found by the fuzzer on
+// a self-intersection repair's output): abort() would end the whole process, ParaView
+// included. While TetGen runs, SIGABRT raised on its thread jumps back here instead; on
+// other threads the previous disposition applies. The TetGen run's own memory is leaked
+// in that case (its destructors are skipped), a fair price for a message instead of a
+// crash.
+thread_local sigjmp_buf* tetgenAbortJump = nullptr;
+struct sigaction previousAbortAction;
+
+extern "C" void onTetgenAbort(int signal)
+{
+  if (tetgenAbortJump)
+    siglongjmp(*tetgenAbortJump, 1);
+  // Not ours: what was there before (ParaView's handler, or the default).
+  if (previousAbortAction.sa_handler != SIG_DFL && previousAbortAction.sa_handler != SIG_IGN &&
+    !(previousAbortAction.sa_flags & SA_SIGINFO))
+    previousAbortAction.sa_handler(signal);
+  else
+  {
+    std::signal(SIGABRT, SIG_DFL);
+    std::raise(SIGABRT);
+  }
+}
+
+// tetrahedralize() with TetGen's failures as a Status: its int codes, other exceptions,
+// and assertion aborts.
+Status tetrahedralizeGuarded(tetgenbehavior& behavior, tetgenio& in, tetgenio& out)
+{
+  static std::once_flag installed;
+  std::call_once(installed, [] {
+    struct sigaction action = {};
+    action.sa_handler = onTetgenAbort;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGABRT, &action, &previousAbortAction);
+  });
+  sigjmp_buf jump;
+  if (sigsetjmp(jump, 1) != 0)
+  {
+    tetgenAbortJump = nullptr;
+    return Status::failure("TetGen failed an internal check on this surface (an assertion; "
+                           "the surface is probably degenerate: nearly coplanar or folded "
+                           "triangles)");
+  }
+  tetgenAbortJump = &jump;
+  Status status;
+  try
+  {
+    tetrahedralize(&behavior, &in, &out);
+  }
+  catch (int code)
+  {
+    status = Status::failure(tetgenError(code));
+  }
+  catch (...)
+  {
+    status = Status::failure("TetGen failed");
+  }
+  tetgenAbortJump = nullptr;
+  return status;
+}
+
 void runJob(TetgenJob& job)
 {
   tetgenbehavior behavior;
@@ -89,20 +156,9 @@ void runJob(TetgenJob& job)
     job.status = Status::failure("invalid TetGen switches '" + job.switches + "'");
     return;
   }
-  try
-  {
-    tetrahedralize(&behavior, &job.in, &job.out);
-  }
-  catch (int code)
-  {
-    job.status = Status::failure(tetgenError(code));
+  job.status = tetrahedralizeGuarded(behavior, job.in, job.out);
+  if (!job.status)
     return;
-  }
-  catch (...)
-  {
-    job.status = Status::failure("TetGen failed");
-    return;
-  }
   if (job.out.numberoftetrahedra <= 0)
     job.status = Status::failure("TetGen produced no tetrahedra");
 }

@@ -117,5 +117,10 @@ fi
 # A transfer whose target fails validation names the target.
 expect_failure transfer_target "target" "$cli" transfer --source "$work/cube.obj" --structure "$work/cube.obj" --target "$work/open.obj"
 expect_failure transfer_missing "needs --structure" "$cli" transfer --source "$work/cube.obj" --target "$work/cube.obj"
+# A surface whose self-intersection repair trips one of TetGen's assertions (found by the
+# fuzzer): a one-line error, not an abort of the whole process.
+corpus="$(dirname "${BASH_SOURCE[0]}")/../Fuzz/corpus"
+expect_failure tetgen_assertion "TetGen failed an internal check" "$cli" parameterize \
+  --input "$corpus/regression-tetgen-assertion.obj" --repair-self-intersections
 
 [ "$failures" -eq 0 ] || { echo "$failures failures"; exit 1; }
