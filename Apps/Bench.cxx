@@ -120,6 +120,7 @@ int benchCommand(int argc, char** argv)
         field(result.volume, "IntegrateSeconds"));
     samples.add("forms_filter", result.secondsForms);
     samples.add("cuboid_filter", result.secondsCuboid);
+    samples.add("bijectivity_repair", field(result.volume, "RepairSeconds"));
     last = result;
   }
 
@@ -183,6 +184,7 @@ int benchCommand(int argc, char** argv)
                                        ? last.volume->GetFieldData()->GetAbstractArray("Solver")->GetVariantValue(0).ToString()
                                        : ""));
   json.value("inverted_tetrahedra", (long long)field(last.volume, "InvertedTetrahedra"));
+  json.value("inverted_before_repair", (long long)field(last.volume, "InvertedBeforeRepair"));
   json.value("structure_vertices", structureVertices);
   json.value("peak_rss_mb", peakResidentMegabytes());
   json.beginObject("seconds");
