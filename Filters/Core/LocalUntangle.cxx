@@ -254,6 +254,9 @@ Status untangleLocally(const TetMesh& source, const std::vector<char>& movable,
     return bad;
   };
   std::vector<int> bad = badTets();
+  std::vector<char> badFlag(static_cast<size_t>(nt), 0);
+  for (int t : bad)
+    badFlag[size_t(t)] = 1;
   report.badBefore = int(bad.size());
   int best = report.badBefore, stalled = 0, rings = 0, level = 0;
   Points bestPositions = x; // the absolute phase can tangle more than it untangles
@@ -299,18 +302,36 @@ Status untangleLocally(const TetMesh& source, const std::vector<char>& movable,
             }
           }
     }
+    std::vector<int> moved;
     for (int i : queue)
     {
       if (!movable[size_t(i)])
         continue;
       double worst = 0;
       const int levels = int(options.targets.size());
-      report.moves += optimizer.optimize(
-        i, options.targets[size_t(level % levels)], level < levels, worst);
+      if (optimizer.optimize(i, options.targets[size_t(level % levels)], level < levels, worst))
+        moved.push_back(i);
       minJ = std::min(minJ, worst);
     }
+    report.moves += int(moved.size());
     ++report.sweeps;
-    bad = badTets();
+    // Only the tets around moved vertices can have changed: recheck those.
+    std::vector<int> newlyBad;
+    for (int i : moved)
+      for (int k = first[size_t(i)]; k < first[size_t(i) + 1]; ++k)
+      {
+        const int t = incident[size_t(k)];
+        const bool isBad = !optimizer.positive(t);
+        if (isBad && !badFlag[size_t(t)])
+          newlyBad.push_back(t);
+        badFlag[size_t(t)] = isBad;
+      }
+    std::vector<int> next;
+    for (int t : bad)
+      if (badFlag[size_t(t)])
+        next.push_back(t);
+    next.insert(next.end(), newlyBad.begin(), newlyBad.end());
+    bad.swap(next);
     if (int(bad.size()) < best)
     {
       best = int(bad.size());
