@@ -207,6 +207,7 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("mips_max_before_repair", field(f, "MaxMIPSBeforeRepair"));
   json.value("min_jacobian_before_repair", field(f, "MinJacobianBeforeRepair"));
   json.value("repair_applied", field(f, "RepairApplied") != 0);
+  json.value("repair_kept", field(f, "RepairKept") != 0);
   json.value("bijective", field(f, "Bijective") != 0);
   json.value("outside_cuboid_before_repair", (long long)field(f, "OutsideBeforeRepair"));
   json.value("outside_cuboid", (long long)field(f, "OutsideCuboid"));

@@ -16,6 +16,7 @@
 #include "CuboidMap.h"
 #include "HarmonicForms.h"
 #include "HarmonicSolve.h"
+#include "SpatialOrder.h"
 #include "Tetrahedralize.h"
 
 #include <Eigen/IterativeLinearSolvers>
@@ -188,35 +189,7 @@ void renumber(ht::TetrahedralizeResult& result, const std::vector<int>& order,
   }
 }
 
-std::vector<int> mortonOrder(const ht::Points& points)
-{
-  const Eigen::RowVector3d lo = points.colwise().minCoeff();
-  const Eigen::RowVector3d extent = points.colwise().maxCoeff() - lo;
-  const double scale = double((1u << 21) - 1) / std::max(extent.maxCoeff(), 1e-300);
-  auto spread = [](uint64_t x)
-  {
-    x &= 0x1fffff;
-    x = (x | x << 32) & 0x1f00000000ffffULL;
-    x = (x | x << 16) & 0x1f0000ff0000ffULL;
-    x = (x | x << 8) & 0x100f00f00f00f00fULL;
-    x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-    x = (x | x << 2) & 0x1249249249249249ULL;
-    return x;
-  };
-  std::vector<uint64_t> code(size_t(points.rows()));
-  for (Eigen::Index i = 0; i < points.rows(); ++i)
-  {
-    uint64_t c = 0;
-    for (int d = 0; d < 3; ++d)
-      c |= spread(uint64_t((points(i, d) - lo[d]) * scale)) << d;
-    code[size_t(i)] = c;
-  }
-  std::vector<int> order(size_t(points.rows()));
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(
-    order.begin(), order.end(), [&](int a, int b) { return code[size_t(a)] < code[size_t(b)]; });
-  return order;
-}
+using ht::mortonOrder; // Filters/Core/SpatialOrder.h, the order the pipeline solves in
 
 // Front/back = the boundary vertices within 5% of the max/min x of the boundary, etc.
 std::vector<unsigned char> slabMasks(const ht::TetrahedralizeResult& r)

@@ -36,15 +36,19 @@ Status repairBijectivity(const TetMesh& mesh, const std::vector<unsigned char>& 
 {
   const auto start = std::chrono::steady_clock::now();
   report = {};
-  {
-    const MapQuality q = measureMapQuality(mesh, parameter, &masks);
-    report.invertedBefore = q.inverted;
-    report.flatBefore = q.flatImage - q.flatByConstruction;
-    report.meanMipsBefore = q.meanMips;
-    report.maxMipsBefore = q.maxMips;
-    report.minJacobianBefore = q.minJacobian;
-  }
-  report.outsideBefore = countOutsideCuboid(parameter, scales);
+  // The figures of a map, before or after.
+  const auto record = [&](const MapQuality& q, const Points& map, int& inverted, int& flat,
+                        double& meanMips, double& maxMips, double& minJacobian, int& outside) {
+    inverted = q.inverted;
+    flat = q.flatImage - q.flatByConstruction;
+    meanMips = q.meanMips;
+    maxMips = q.maxMips;
+    minJacobian = q.minJacobian;
+    outside = countOutsideCuboid(map, scales);
+  };
+  record(measureMapQuality(mesh, parameter, &masks), parameter, report.invertedBefore,
+    report.flatBefore, report.meanMipsBefore, report.maxMipsBefore, report.minJacobianBefore,
+    report.outsideBefore);
   if (!reportProgress(progress, 0.0, "bijectivity: boundary"))
     return Status::failure("cancelled");
   Points x = parameter;
@@ -113,13 +117,9 @@ Status repairBijectivity(const TetMesh& mesh, const std::vector<unsigned char>& 
     report.invertedBefore + report.outsideBefore;
   if (report.kept)
     parameter = x;
-  const MapQuality q = report.kept ? repaired : measureMapQuality(mesh, parameter, &masks);
-  report.invertedAfter = q.inverted;
-  report.flatAfter = q.flatImage - q.flatByConstruction;
-  report.meanMipsAfter = q.meanMips;
-  report.maxMipsAfter = q.maxMips;
-  report.minJacobianAfter = q.minJacobian;
-  report.outsideAfter = countOutsideCuboid(parameter, scales);
+  record(report.kept ? repaired : measureMapQuality(mesh, parameter, &masks), parameter,
+    report.invertedAfter, report.flatAfter, report.meanMipsAfter, report.maxMipsAfter,
+    report.minJacobianAfter, report.outsideAfter);
   report.bijective = report.invertedAfter == 0 && report.flatAfter == 0 && report.outsideAfter == 0;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   reportProgress(progress, 1.0, "bijectivity: done");

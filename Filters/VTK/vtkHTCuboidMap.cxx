@@ -163,7 +163,10 @@ int vtkHTCuboidMap::RequestData(
                                                                              : ht::countOutsideCuboid(map.parameter, map.scales)));
   vtkHTCoreAdapter::setField(fields, "OutsideCuboid", double(ht::countOutsideCuboid(map.parameter, map.scales)));
   vtkHTCoreAdapter::setField(fields, "FoldedBoundaryBeforeRepair", double(repair.boundary.foldedBefore));
-  vtkHTCoreAdapter::setField(fields, "FoldedBoundaryAfterRepair", double(repair.boundary.foldedAfter));
+  // The output's own count: a repair that was not kept left the input's folds.
+  vtkHTCoreAdapter::setField(fields, "FoldedBoundaryAfterRepair",
+    double(repair.kept ? repair.boundary.foldedAfter : repair.boundary.foldedBefore));
+  vtkHTCoreAdapter::setField(fields, "RepairKept", double(repair.kept));
   vtkHTCoreAdapter::setField(fields, "BordersRepaired", double(repair.boundary.bordersRepaired));
   vtkHTCoreAdapter::setField(fields, "Bijective", double(map.quality.inverted == 0 &&
                                        map.quality.flatImage == map.quality.flatByConstruction &&
