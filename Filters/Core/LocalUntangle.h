@@ -32,8 +32,8 @@ namespace ht
 struct LocalUntangleOptions
 {
   int maxSweeps = 1000;
-  int stallSweeps = 10; // sweeps without progress before the set grows by a ring
-  int maxRings = 8;    // rings around the tangled tets at most
+  int stallSweeps = 5;  // sweeps without progress before the next target or ring
+  int maxRings = 3;    // rings around the tangled tets at most (8 gave the same counts on the six meshes, 2.6x slower)
   // tau, in turn when stuck: first (focused) as fractions of the mean det J of the
   // vertex's positive tets, then as absolute det J
   std::vector<double> targets{ 0.2, 0.05, 0.01, 0.002 };
