@@ -16,6 +16,7 @@
 #include "CuboidMap.h"
 #include "HarmonicForms.h"
 #include "HarmonicSolve.h"
+#include "ObjText.h"
 #include "SpatialOrder.h"
 #include "Tetrahedralize.h"
 
@@ -107,37 +108,16 @@ void saveTets(const std::string& path, const ht::TetrahedralizeResult& r, double
     std::streamsize(nv * sizeof(int)));
 }
 
+// The core's OBJ reader (Filters/Core/ObjText.h); an empty mesh when the file cannot be read.
 ht::SurfaceMesh readObj(const std::string& path)
 {
-  ht::SurfaceMesh mesh;
   std::ifstream in(path);
-  std::vector<double> points;
-  std::vector<int> triangles;
-  std::string line;
-  while (std::getline(in, line))
-  {
-    std::istringstream s(line);
-    std::string tag;
-    s >> tag;
-    if (tag == "v")
-    {
-      double x, y, z;
-      s >> x >> y >> z;
-      points.insert(points.end(), { x, y, z });
-    }
-    else if (tag == "f")
-    {
-      std::vector<int> face;
-      std::string corner;
-      while (s >> corner)
-        face.push_back(std::stoi(corner.substr(0, corner.find('/'))) - 1);
-      for (size_t k = 2; k < face.size(); ++k)
-        triangles.insert(triangles.end(), { face[0], face[k - 1], face[k] });
-    }
-  }
-  mesh.points = Eigen::Map<ht::Points>(points.data(), Eigen::Index(points.size() / 3), 3);
-  mesh.triangles =
-    Eigen::Map<ht::Triangles>(triangles.data(), Eigen::Index(triangles.size() / 3), 3);
+  std::stringstream text;
+  text << in.rdbuf();
+  ht::SurfaceMesh mesh;
+  ht::ObjTextReport report;
+  if (!in || !ht::parseObjText(text.str(), mesh, report))
+    return {};
   return mesh;
 }
 

@@ -95,21 +95,12 @@ private:
   bool meetsInOneArc(int t, int patch, bool tInPatch) const
   {
     std::array<bool, 6> in;
-    int edges = 0, members = 0;
     for (int i = 0; i < 3; ++i)
     {
-      in[2 * i] = countAt(mesh_.vertex(t, i), patch) > (tInPatch ? 1 : 0);
-      in[2 * i + 1] = labels_[mesh_.across(3 * t + i)] == patch;
-      edges += in[2 * i + 1];
+      in[size_t(2 * i)] = countAt(mesh_.vertex(t, i), patch) > (tInPatch ? 1 : 0);
+      in[size_t(2 * i + 1)] = labels_[mesh_.across(3 * t + i)] == patch;
     }
-    for (bool b : in)
-      members += b;
-    if (edges == 0 || members == 6)
-      return false;
-    int runs = 0;
-    for (int k = 0; k < 6; ++k)
-      runs += in[k] && !in[(k + 5) % 6];
-    return runs == 1;
+    return ht::meetsInOneArc(in);
   }
 
   bool keepsValid(int t, int from, int to) const

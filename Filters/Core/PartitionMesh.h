@@ -48,6 +48,22 @@ Status buildPartitionMesh(const SurfaceMesh& surface, PartitionMesh& mesh);
 // Unit direction of a patch in a frame (rows +u, +v, +w): front +u, back -u, left +v, ...
 Eigen::RowVector3d patchDirection(const Eigen::Matrix3d& frame, int patch);
 
+// The link test of adding a triangle to a patch: its boundary, walked as vertex 0, edge 0,
+// vertex 1, edge 1, vertex 2, edge 2, has in[k] set where it meets the patch. True when
+// that contact is one arc that contains an edge and is not the whole boundary (the patch
+// then stays a disk).
+inline bool meetsInOneArc(const std::array<bool, 6>& in)
+{
+  int edges = 0, members = 0, runs = 0;
+  for (int k = 0; k < 6; ++k)
+  {
+    edges += k % 2 == 1 && in[size_t(k)];
+    members += in[size_t(k)];
+    runs += in[size_t(k)] && !in[size_t((k + 5) % 6)];
+  }
+  return edges > 0 && members < 6 && runs == 1;
+}
+
 // The labelling energy E = sum_t cost(t, label_t) + sum over border edges of edgeWeight.
 //   labelCost[6 t + p]: the cost of giving triangle t label p: its fidelity cost
 //                       area_t (1 - n_t . d_p), plus 4 * total area + 1 (more than any

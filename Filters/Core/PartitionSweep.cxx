@@ -214,21 +214,12 @@ std::vector<char> growDisk(const PartitionMesh& mesh, const std::vector<char>& r
   };
   auto meetsInOneArc = [&](int t) {
     std::array<bool, 6> in;
-    int edges = 0, members = 0;
     for (int i = 0; i < 3; ++i)
     {
-      in[2 * i] = count[mesh.vertex(t, i)] > 0;
-      in[2 * i + 1] = disk[mesh.across(3 * t + i)] != 0;
-      edges += in[2 * i + 1];
+      in[size_t(2 * i)] = count[mesh.vertex(t, i)] > 0;
+      in[size_t(2 * i + 1)] = disk[mesh.across(3 * t + i)] != 0;
     }
-    for (bool b : in)
-      members += b;
-    if (edges == 0 || members == 6)
-      return false;
-    int runs = 0;
-    for (int k = 0; k < 6; ++k)
-      runs += in[k] && !in[(k + 5) % 6];
-    return runs == 1;
+    return ht::meetsInOneArc(in);
   };
   add(seed);
   while (!queue.empty())

@@ -1,5 +1,7 @@
 #include "TestMeshes.h"
 
+#include "ObjText.h"
+
 #include <array>
 #include <fstream>
 #include <map>
@@ -154,37 +156,12 @@ SurfaceMesh boxSurface(double sx, double sy, double sz, int n)
 SurfaceMesh readObj(const std::string& path)
 {
   std::ifstream in(path);
-  std::vector<Eigen::RowVector3d> points;
-  std::vector<std::array<int, 3>> triangles;
-  std::string line;
-  while (std::getline(in, line))
-  {
-    std::istringstream s(line);
-    std::string tag;
-    s >> tag;
-    if (tag == "v")
-    {
-      Eigen::RowVector3d x;
-      s >> x[0] >> x[1] >> x[2];
-      points.push_back(x);
-    }
-    else if (tag == "f")
-    {
-      std::vector<int> face;
-      std::string token;
-      while (s >> token)
-        face.push_back(std::stoi(token.substr(0, token.find('/'))) - 1);
-      for (size_t k = 2; k < face.size(); ++k)
-        triangles.push_back({ face[0], face[k - 1], face[k] });
-    }
-  }
+  std::stringstream text;
+  text << in.rdbuf();
   SurfaceMesh mesh;
-  mesh.points.resize(Eigen::Index(points.size()), 3);
-  for (size_t i = 0; i < points.size(); ++i)
-    mesh.points.row(Eigen::Index(i)) = points[i];
-  mesh.triangles.resize(Eigen::Index(triangles.size()), 3);
-  for (size_t i = 0; i < triangles.size(); ++i)
-    mesh.triangles.row(Eigen::Index(i)) << triangles[i][0], triangles[i][1], triangles[i][2];
+  ObjTextReport report;
+  if (!in || !parseObjText(text.str(), mesh, report))
+    return {};
   return mesh;
 }
 
