@@ -81,9 +81,13 @@ Status repairBijectivity(const TetMesh& mesh, const std::vector<unsigned char>& 
 
   // Interior: vertex by vertex first (fast, local); what stays tangled goes to the
   // elliptic untangling of its neighbourhood, then vertex by vertex again.
-  std::vector<char> movable(masks.size());
-  for (size_t i = 0; i < masks.size(); ++i)
-    movable[i] = masks[i] == 0;
+  // Boundary vertices slide in their faces and along their cuboid edges (corners stay);
+  // a tet stays positive only with its fourth vertex on the inner side, so the boundary
+  // stays one to one.
+  std::vector<unsigned char> movable = freeAxesOfPatchMasks(masks);
+  if (!options.slideBoundary)
+    for (size_t i = 0; i < masks.size(); ++i)
+      movable[i] = masks[i] == 0 ? 7 : 0;
   const auto stage = [&](double from, double to) {
     return ProgressCallback([&progress, from, to](double fraction, const char* name) {
       return reportProgress(progress, from + (to - from) * fraction, name);
@@ -111,6 +115,8 @@ Status repairBijectivity(const TetMesh& mesh, const std::vector<unsigned char>& 
     report.local.unmovable = again.unmovable;
     report.localSeconds += again.seconds;
   }
+  // The boundary slid: its folds are counted again on the final positions.
+  report.boundary.foldedAfter = countFoldedBoundaryTriangles(mesh, masks, x);
   // Kept only when it is better: fewer inverted tets plus vertices outside the cuboid.
   const MapQuality repaired = measureMapQuality(mesh, x, &masks);
   report.kept = repaired.inverted + countOutsideCuboid(x, scales) <

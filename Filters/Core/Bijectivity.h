@@ -18,6 +18,9 @@ namespace ht
 struct BijectivityOptions
 {
   bool followBoundary = true; // move the interior with the boundary's changes (harmonically)
+  // In the local untangling, boundary vertices slide in their faces (one on a cuboid
+  // edge slides along it; corners stay); off: the boundary embedding is final.
+  bool slideBoundary = true;
   LocalUntangleOptions local;
   // The elliptic untangling (Untangle.h) where the local one stays stuck. Off: from the
   // local result on bunny it ran 40 outer iterations (52 s) and ended with more tangled

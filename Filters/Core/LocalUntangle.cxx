@@ -26,8 +26,9 @@ class StarOptimizer
 public:
   StarOptimizer(const TetMesh& source, Points& x, const std::vector<int>& start,
     const std::vector<int>& incident, const std::vector<double>& volumes,
-    const Eigen::Vector3d& box)
+    const Eigen::Vector3d& box, const std::vector<unsigned char>& freeAxes)
     : box_(box)
+    , freeAxes_(freeAxes)
     , source_(source)
     , x_(x)
     , start_(start)
@@ -64,6 +65,13 @@ public:
     forms_.clear();
     for (int k = start_[size_t(i)]; k < start_[size_t(i) + 1]; ++k)
       forms_.push_back(affine(incident_[size_t(k)], i));
+    // A boundary vertex slides in its face (or along its cuboid edge): the fixed
+    // coordinates drop out of the problem and stay exactly as they are.
+    const unsigned char axes = freeAxes_[size_t(i)];
+    for (Affine& f : forms_)
+      for (int k = 0; k < 3; ++k)
+        if (!(axes & (1u << k)))
+          f.a[k] = 0;
     const size_t tets = forms_.size();
     double current = std::numeric_limits<double>::infinity(), positiveSum = 0;
     int positives = 0;
@@ -96,6 +104,7 @@ public:
     }
     if (box_.minCoeff() > 0)
       for (int k = 0; k < 3; ++k)
+        if (axes & (1u << k))
       {
         // Inside the cuboid: x_k / c_k >= 0 and 1 - x_k / c_k >= 0, weighted tenfold.
         const double w = 10.0 / box_[k];
@@ -105,7 +114,12 @@ public:
         forms_.push_back(high);
       }
     const int badBefore = focused ? badAround(i) : 0;
-    const Eigen::Vector3d delta = minimizePenalty();
+    Eigen::Vector3d delta = minimizePenalty();
+    for (int k = 0; k < 3; ++k)
+      if (!(axes & (1u << k)))
+        delta[k] = 0;
+      else if (box_[k] > 0) // the walls are hard: the move ends inside the closed cuboid
+        delta[k] = std::clamp(x_(i, k) + delta[k], 0.0, box_[k]) - x_(i, k);
     if (delta.isZero() || !delta.allFinite())
       return false;
     double moved = std::numeric_limits<double>::infinity();
@@ -196,6 +210,7 @@ private:
   }
 
   const Eigen::Vector3d box_;
+  const std::vector<unsigned char>& freeAxes_;
   const TetMesh& source_;
   Points& x_;
   const std::vector<int>& start_;
@@ -205,7 +220,17 @@ private:
 };
 }
 
-Status untangleLocally(const TetMesh& source, const std::vector<char>& movable,
+std::vector<unsigned char> freeAxesOfPatchMasks(const std::vector<unsigned char>& masks)
+{
+  std::vector<unsigned char> axes(masks.size(), 7);
+  for (size_t i = 0; i < masks.size(); ++i)
+    for (int patch = 0; patch < PatchCount; ++patch)
+      if (masks[i] & (1u << patch))
+        axes[i] &= static_cast<unsigned char>(~(1u << (patch / 2)));
+  return axes;
+}
+
+Status untangleLocally(const TetMesh& source, const std::vector<unsigned char>& movable,
   Points& parameter, LocalUntangleReport& report, const LocalUntangleOptions& options,
   const ProgressCallback& progress)
 {
@@ -245,7 +270,7 @@ Status untangleLocally(const TetMesh& source, const std::vector<char>& movable,
   }
 
   Points x = parameter;
-  StarOptimizer optimizer(source, x, first, incident, volumes, options.box);
+  StarOptimizer optimizer(source, x, first, incident, volumes, options.box, movable);
   const auto badTets = [&]() {
     std::vector<int> bad;
     for (Eigen::Index t = 0; t < nt; ++t)

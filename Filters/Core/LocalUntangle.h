@@ -51,9 +51,15 @@ struct LocalUntangleReport
   double seconds = 0;
 };
 
-// source: positively oriented tets; movable: #V flags; parameter: #V by 3, in place.
+// The coordinates each vertex may change, from its PatchMask bits (patch p fixes
+// coordinate p / 2): 7 inside, two bits on a face, one on a cuboid edge, 0 at a corner.
+std::vector<unsigned char> freeAxesOfPatchMasks(const std::vector<unsigned char>& masks);
+
+// source: positively oriented tets; movable: #V bit sets, bit k set when coordinate k of
+// the vertex may change (0: fixed; freeAxesOfPatchMasks lets the boundary slide in its
+// faces); parameter: #V by 3, in place.
 // Fails on mismatched sizes or cancellation (parameter is then as it was).
-Status untangleLocally(const TetMesh& source, const std::vector<char>& movable,
+Status untangleLocally(const TetMesh& source, const std::vector<unsigned char>& movable,
   Points& parameter, LocalUntangleReport& report, const LocalUntangleOptions& options = {},
   const ProgressCallback& progress = {});
 }
