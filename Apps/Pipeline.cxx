@@ -260,6 +260,25 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
       frame.push_back(field(p, "PartitionFrame", k));
     json.array("patch_area", areas);
     json.array("frame", frame);
+    if (vtkDataArray* turns = p->GetArray("FrameSearchTurns"))
+    {
+      // The frame search's candidates: turns about the principal axes and their scores.
+      json.beginObject("frame_search");
+      std::vector<double> turn, before, after;
+      for (vtkIdType c = 0; c < turns->GetNumberOfTuples(); ++c)
+      {
+        for (int k = 0; k < 3; ++k)
+          turn.push_back(turns->GetComponent(c, k));
+        before.push_back(field(p, "FrameSearchInverted", int(c)));
+        after.push_back(field(p, "FrameSearchRepaired", int(c)));
+      }
+      json.array("turns_deg", turn);
+      json.array("inverted_plus_outside_before_repair", before);
+      json.array("inverted_plus_outside_after_repair", after);
+      json.value("choice", (long long)field(p, "FrameSearchChoice"));
+      json.value("seconds", field(p, "FrameSearchSeconds"));
+      json.endObject();
+    }
     json.endObject();
   }
   json.value("self_intersections_found", (long long)field(f, "SelfIntersectionsFound"));

@@ -37,7 +37,7 @@ const char* const kUsage =
   "commands:\n"
   "  parameterize --input SURFACE --output DIR [--target-vertices N] [--max-volume V]\n"
   "               [--radius-edge R] [--min-dihedral DEG] [--no-preserve-surface]\n"
-  "               [--frame principal|world|rotation] [--frame-rotation X,Y,Z]\n"
+  "               [--frame principal|world|rotation|search] [--frame-rotation X,Y,Z]\n"
   "               [--patches FILE | --locked-patches FILE] [--largest-component]\n"
   "               [--repair-self-intersections]\n"
   "               [--no-self-intersection-check] [--tetgen-time-limit SECONDS]\n"
@@ -48,7 +48,10 @@ const char* const kUsage =
   "      --frame: the cuboid axes u, v, w (front = +u, left = +v, top = +w): the shape's\n"
   "      principal axes matched to x, y, z (default), the world axes, or the world axes\n"
   "      turned by --frame-rotation X,Y,Z: degrees about x, y, z as in ParaView's\n"
-  "      Transform filter (Rz Rx Ry); given alone it implies --frame rotation.\n"
+  "      Transform filter (Rz Rx Ry); given alone it implies --frame rotation. search:\n"
+  "      the principal axes and 11 turns of them, each partitioned and solved, and the\n"
+  "      one whose map the repair leaves with the fewest inverted tets wins (about 13\n"
+  "      solves; for shapes whose principal frame folds, e.g. CAD parts).\n"
   "      --patches FILE: user labels, a .txt with one label 0..5 per input triangle\n"
   "      (front back left right top bottom) or a surface file with a PatchId cell array.\n"
   "      --locked-patches FILE: labels the automatic partition must keep, a .txt with one\n"
@@ -223,9 +226,9 @@ int parameterizeCommand(int argc, char** argv)
   options.preserveSurface = !args.has("no-preserve-surface");
   const std::string frame =
     args.text("frame", args.has("frame-rotation") ? "rotation" : "principal");
-  if (frame != "principal" && frame != "world" && frame != "rotation")
-    return fail("--frame must be 'principal', 'world' or 'rotation'");
-  options.frame = frame == "world" ? 1 : frame == "rotation" ? 2 : 0;
+  if (frame != "principal" && frame != "world" && frame != "rotation" && frame != "search")
+    return fail("--frame must be 'principal', 'world', 'rotation' or 'search'");
+  options.frame = frame == "world" ? 1 : frame == "rotation" ? 2 : frame == "search" ? 3 : 0;
   if (frame == "rotation" && !args.has("frame-rotation"))
     return fail("--frame rotation needs --frame-rotation X,Y,Z (degrees)");
   if (frame != "rotation" && args.has("frame-rotation"))

@@ -4,6 +4,7 @@
 #include "BoundarySurface.h"
 #include "CubeLayout.h"
 #include "FlatElements.h"
+#include "FrameSearch.h"
 #include "PartitionMesh.h"
 #include "vtkHTCoreAdapter.h"
 #include "vtkHTParallel.h"
@@ -159,6 +160,29 @@ ht::Status userLabels(vtkUnstructuredGrid* mesh, vtkPolyData* labelled, const ch
     mesh, labelled, patchArray, "the user label array '" + name + "'", 0, boundary, labels);
 }
 
+// The frame search's candidates (FrameSearch.h), when it ran.
+void setSearchFields(vtkFieldData* fields, const ht::FrameSearchReport& search)
+{
+  if (search.best < 0)
+    return;
+  vtkNew<vtkDoubleArray> turns, inverted, repaired;
+  turns->SetName("FrameSearchTurns");
+  turns->SetNumberOfComponents(3);
+  inverted->SetName("FrameSearchInverted");
+  repaired->SetName("FrameSearchRepaired");
+  for (const ht::FrameCandidate& c : search.candidates)
+  {
+    turns->InsertNextTuple(c.turn.data());
+    inverted->InsertNextValue(c.valid ? c.inverted + c.outside : -1);
+    repaired->InsertNextValue(c.repairedInverted >= 0 ? c.repairedInverted + c.repairedOutside : -1);
+  }
+  fields->AddArray(turns);
+  fields->AddArray(inverted);
+  fields->AddArray(repaired);
+  vtkHTCoreAdapter::setField(fields, "FrameSearchChoice", double(search.best));
+  vtkHTCoreAdapter::setField(fields, "FrameSearchSeconds", search.seconds);
+}
+
 void setPartitionFields(vtkFieldData* fields, const ht::CubeLayoutReport& layout,
   const Eigen::Matrix3d& frame, double fidelity, double energy, const std::string& method,
   int lockedTriangles)
@@ -238,35 +262,10 @@ int vtkHTBoundaryPartition::RequestData(
     vtkErrorMacro(<< "FrameRotation must be three finite angles in degrees.");
     return 0;
   }
-  const Eigen::Matrix3d frame = this->Frame == WorldAxes ? Eigen::Matrix3d::Identity()
-    : this->Frame == Rotation
-    ? ht::frameFromRotation(ht::rotationFromAngles(
-        Eigen::Vector3d(this->FrameRotation[0], this->FrameRotation[1], this->FrameRotation[2])))
-    : ht::principalAxesFrame(boundary.surface);
-
-  std::vector<int> labels;
-  ht::CubeLayoutReport layout;
-  std::string method;
-  double energy = 0;
+  ht::PartitionOptions options;
   int lockedTriangles = 0;
-  if (this->Method == UserLabels)
+  if (this->Method == DominantNormal)
   {
-    ok = userLabels(input, labelled, this->PatchArrayName, boundary.surface, labels);
-    if (!ok)
-    {
-      vtkErrorMacro(<< ok.message);
-      return 0;
-    }
-    layout = ht::checkCubeLayout(boundary.surface, labels);
-    method = "user labels";
-    ht::PartitionMesh partitionMesh;
-    if (layout.valid && ht::buildPartitionMesh(boundary.surface, partitionMesh))
-      energy = ht::labellingEnergy(partitionMesh,
-        ht::partitionCosts(partitionMesh, frame, ht::PartitionOptions().smoothness, {}), labels);
-  }
-  else
-  {
-    ht::PartitionOptions options;
     const std::string lockedName = this->LockedArrayName ? this->LockedArrayName : "";
     if (labelled)
     {
@@ -287,6 +286,49 @@ int vtkHTBoundaryPartition::RequestData(
         vtkWarningMacro(<< "The labelled surface has no cell array '" << lockedName
                         << "': no labels are locked.");
     }
+  }
+  Eigen::Matrix3d frame = this->Frame == WorldAxes ? Eigen::Matrix3d::Identity()
+    : this->Frame == Rotation
+    ? ht::frameFromRotation(ht::rotationFromAngles(
+        Eigen::Vector3d(this->FrameRotation[0], this->FrameRotation[1], this->FrameRotation[2])))
+    : ht::principalAxesFrame(boundary.surface);
+  ht::FrameSearchReport search;
+  if (this->Frame == Search && this->Method == UserLabels)
+    vtkWarningMacro("Frame = Search has no effect on user labels: the principal axes are used.");
+  else if (this->Frame == Search)
+  {
+    ht::FrameSearchOptions searchOptions;
+    searchOptions.partition = options;
+    ok = ht::searchFrame(mesh, boundary.surface, frame, frame, search, searchOptions,
+      vtkHTCoreAdapter::progressOf(this, 0.05, 0.5));
+    if (!ok)
+    {
+      vtkErrorMacro(<< "Frame search: " << ok.message);
+      return 0;
+    }
+  }
+
+  std::vector<int> labels;
+  ht::CubeLayoutReport layout;
+  std::string method;
+  double energy = 0;
+  if (this->Method == UserLabels)
+  {
+    ok = userLabels(input, labelled, this->PatchArrayName, boundary.surface, labels);
+    if (!ok)
+    {
+      vtkErrorMacro(<< ok.message);
+      return 0;
+    }
+    layout = ht::checkCubeLayout(boundary.surface, labels);
+    method = "user labels";
+    ht::PartitionMesh partitionMesh;
+    if (layout.valid && ht::buildPartitionMesh(boundary.surface, partitionMesh))
+      energy = ht::labellingEnergy(partitionMesh,
+        ht::partitionCosts(partitionMesh, frame, ht::PartitionOptions().smoothness, {}), labels);
+  }
+  else
+  {
     ht::PartitionResult partition =
       ht::partitionByDominantNormal(boundary.surface, frame, options);
     labels = std::move(partition.patchOfTriangle);
@@ -348,6 +390,8 @@ int vtkHTBoundaryPartition::RequestData(
 
   vtkFieldData* fields = output->GetFieldData();
   setPartitionFields(fields, layout, frame, fidelity, energy, method, lockedTriangles);
+  setSearchFields(fields, search);
+  setSearchFields(surfaceOutput->GetFieldData(), search);
   vtkHTCoreAdapter::setField(fields, "PartitionLabellingSeconds", labellingSeconds);
   vtkHTCoreAdapter::setField(fields, "FlatSplitSeconds", splitSeconds);
   vtkHTCoreAdapter::setField(fields, "FlatElementsBefore", double(flat.before.total()));

@@ -18,7 +18,11 @@
  *   values, rows u, v, w), LockedTriangles, LayoutValid, LayoutRule_<rule> (1 per rule of
  *   the cube-layout check that holds), LayoutCorners, LayoutBorderEdges,
  *   PatchTriangles_<patch>, PatchArea_<patch>, PartitionLabellingSeconds,
- *   FlatSplitSeconds. Output 1 carries the same field data.
+ *   FlatSplitSeconds. Output 1 carries the same field data. With Frame = Search also
+ *   FrameSearchTurns (3 values per candidate, degrees about the principal axes),
+ *   FrameSearchInverted and FrameSearchRepaired (inverted tets plus outside vertices of
+ *   each candidate's map before and after repair, -1 when not computed), FrameSearchChoice
+ *   (the index chosen) and FrameSearchSeconds (ht::searchFrame, FrameSearch.h).
  * Output 1: the boundary surface (vtkPolyData) with the cell array "PatchId".
  *
  * The layout is checked (six disks, cube adjacency, opposite patches never touching,
@@ -46,7 +50,8 @@ public:
   {
     PrincipalAxes = 0, ///< principal axes of the surface, matched to x, y, z (default)
     WorldAxes = 1,     ///< u = x, v = y, w = z
-    Rotation = 2       ///< the world axes turned by FrameRotation
+    Rotation = 2,      ///< the world axes turned by FrameRotation
+    Search = 3         ///< the principal axes and 11 turns of them: the one whose map folds least
   };
 
   ///@{
@@ -55,7 +60,7 @@ public:
   ///@}
 
   ///@{
-  vtkSetClampMacro(Frame, int, PrincipalAxes, Rotation);
+  vtkSetClampMacro(Frame, int, PrincipalAxes, Search);
   vtkGetMacro(Frame, int);
   ///@}
 

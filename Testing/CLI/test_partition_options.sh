@@ -91,6 +91,9 @@ PY
   --output "$work/locked-txt" >/dev/null
 "$cli" parameterize --input "$work/box.obj" --frame world --locked-patches "$work/locked.vtp" \
   --output "$work/locked-vtp" >/dev/null
+"$cli" parameterize --input "$work/rotated.obj" --frame search --output "$work/search" >/dev/null
+"$cli" parameterize --input "$work/box.obj" --frame search --locked-patches "$work/locked.vtp" \
+  --output "$work/locked-search" >/dev/null
 
 /usr/bin/python3 - "$work" <<'PY'
 import json, sys
@@ -114,6 +117,16 @@ w = report("world")["partition"]
 assert w["valid"]
 assert w["fidelity"] > 0.05 or any(abs(a - b) > 1e-3 for a, b in zip(w["patch_area"], areas)), w
 print(f"ok   world frame on the rotated box: fidelity {w['fidelity']:.3f}, areas {[round(a, 3) for a in w['patch_area']]}")
+# --frame search on the rotated box: twelve candidates scored; the box's own (principal)
+# frame folds nothing and follows the normals exactly, so it wins.
+s = report("search")
+p, fs = s["partition"], s["partition"]["frame_search"]
+assert len(fs["turns_deg"]) == 36 and len(fs["inverted_plus_outside_before_repair"]) == 12, fs
+assert fs["turns_deg"][:3] == [0, 0, 0] and fs["choice"] == 0, fs
+assert fs["inverted_plus_outside_before_repair"][0] == 0, fs
+assert abs(p["fidelity"]) < 1e-9 and s["inverted_tetrahedra"] == 0, (p["fidelity"], s["inverted_tetrahedra"])
+assert "frame_search" not in report("world")["partition"]
+print(f"ok   frame search on the rotated box: choice {fs['choice']}, scores {fs['inverted_plus_outside_before_repair']}")
 
 locked = [int(x) for x in open(f"{work}/locked.txt").read().split()]
 source = vtk.vtkOBJReader()
@@ -123,7 +136,7 @@ surface = source.GetOutput()
 locator = vtk.vtkStaticCellLocator()
 locator.SetDataSet(surface)
 locator.BuildLocator()
-for name in ("locked-txt", "locked-vtp"):
+for name in ("locked-txt", "locked-vtp", "locked-search"):
     reader = vtk.vtkXMLPolyDataReader()
     reader.SetFileName(f"{work}/{name}/patches.vtp")
     reader.Update()
@@ -167,7 +180,7 @@ expect_failure rotation_bad "--frame-rotation expects three angles" \
   "$cli" parameterize --input "$work/box.obj" --frame-rotation 10,20
 expect_failure rotation_world "--frame-rotation goes with --frame rotation" \
   "$cli" parameterize --input "$work/box.obj" --frame world --frame-rotation 10,20,30
-expect_failure frame_name "--frame must be 'principal', 'world' or 'rotation'" \
+expect_failure frame_name "--frame must be 'principal', 'world', 'rotation' or 'search'" \
   "$cli" parameterize --input "$work/box.obj" --frame tilted
 expect_failure both_labels "exclude each other" \
   "$cli" parameterize --input "$work/box.obj" --patches "$work/locked.txt" --locked-patches "$work/locked.txt"
