@@ -97,7 +97,9 @@ int vtkHTCuboidMap::RequestData(
     if (!repair.bijective)
       vtkWarningMacro(<< "The bijectivity repair left " << map.quality.inverted << " of "
                       << map.quality.tets << " tetrahedra inverted (" << before.inverted
-                      << " before) and " << repair.outsideAfter << " vertices outside the cuboid.");
+                      << " before) and " << repair.outsideAfter
+                      << " vertices outside the cuboid. A partition with Frame = Search "
+                         "(--frame search) tries other layouts.");
   }
 
   if (!vtkHTCoreAdapter::reportStage(this, 0.92, "output arrays"))
