@@ -98,6 +98,54 @@ Status repairBijectivity(const TetMesh& mesh, const std::vector<unsigned char>& 
   ok = untangleLocally(mesh, movable, x, report.local, local, stage(0.1, 0.4));
   if (!ok)
     return ok;
+  // Restarted from its first target while each round leaves fewer tangled tets: a round
+  // ends stuck at its last target and ring, and the next starts with moves that were
+  // refused at the end of the last (max-planck 5 -> 2 tets).
+  for (int round = 1; round < options.localRounds && report.local.badAfter > 0; ++round)
+  {
+    LocalUntangleReport again;
+    Points y = x;
+    ok = untangleLocally(mesh, movable, y, again, local, stage(0.4, 0.5));
+    if (!ok)
+      return ok;
+    report.local.sweeps += again.sweeps;
+    report.local.moves += again.moves;
+    if (again.badAfter >= report.local.badAfter)
+      break;
+    x = y;
+    report.local.badAfter = again.badAfter;
+    report.local.unmovable = again.unmovable;
+    report.local.seconds += again.seconds;
+  }
+  // What single moves leave: clusters of tangled tets moved together, then single moves
+  // again, while that helps.
+  for (int round = 0; round < options.clusterRounds && report.local.badAfter > 0; ++round)
+  {
+    ClusterUntangleOptions clusterOptions = options.cluster;
+    clusterOptions.box = scales;
+    ClusterUntangleReport clusters;
+    ok = untangleClusters(mesh, movable, x, clusters, clusterOptions);
+    if (!ok)
+      return ok;
+    report.clusterSeconds += clusters.seconds;
+    report.clustersSolved += clusters.solvedClusters;
+    const int before = report.local.badAfter;
+    report.local.badAfter = clusters.badAfter;
+    if (clusters.badAfter == 0 || !reportProgress(progress, 0.5, "bijectivity: clusters"))
+      break;
+    LocalUntangleReport again;
+    Points y = x;
+    ok = untangleLocally(mesh, movable, y, again, local, stage(0.5, 0.6));
+    if (!ok)
+      return ok;
+    if (again.badAfter < clusters.badAfter)
+    {
+      x = y;
+      report.local.badAfter = again.badAfter;
+    }
+    if (report.local.badAfter >= before)
+      break;
+  }
   report.localSeconds = report.local.seconds;
   if (report.local.badAfter > report.local.unmovable && options.globalFallback)
   {

@@ -22,6 +22,9 @@ struct BijectivityOptions
   // edge slides along it; corners stay); off: the boundary embedding is final.
   bool slideBoundary = true;
   LocalUntangleOptions local;
+  int localRounds = 3; // local untanglings in a row, while each leaves fewer tangled tets
+  ClusterUntangleOptions cluster; // then clusters of tangled tets moved together
+  int clusterRounds = 2;
   // The elliptic untangling (Untangle.h) where the local one stays stuck. Off: from the
   // local result on bunny it ran 40 outer iterations (52 s) and ended with more tangled
   // tets than it started with (510 vs 263), so its best was the input.
@@ -36,6 +39,8 @@ struct BijectivityReport
   LocalUntangleReport local; // vertex by vertex (both rounds)
   UntangleReport interior;   // the elliptic untangling, when it ran
   double localSeconds = 0;
+  double clusterSeconds = 0;
+  int clustersSolved = 0;
   int invertedBefore = 0, invertedAfter = 0; // exact predicate; flat-by-construction excluded
   int flatBefore = 0, flatAfter = 0;
   int outsideBefore = 0, outsideAfter = 0;   // vertices outside the closed cuboid

@@ -7,7 +7,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <map>
+#include <numeric>
+#include <unordered_map>
 
 namespace ht
 {
@@ -391,6 +395,301 @@ Status untangleLocally(const TetMesh& source, const std::vector<unsigned char>& 
   }
   report.minJacobianAfter = minJ;
   parameter = x;
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return Status::success();
+}
+}
+
+namespace ht
+{
+namespace
+{
+// Tets around each vertex, in compressed rows.
+struct VertexTets
+{
+  std::vector<int> first, incident;
+  VertexTets(const TetMesh& mesh)
+  {
+    const Eigen::Index n = mesh.points.rows(), nt = mesh.tets.rows();
+    first.assign(static_cast<size_t>(n) + 1, 0);
+    for (Eigen::Index t = 0; t < nt; ++t)
+      for (int k = 0; k < 4; ++k)
+        ++first[size_t(mesh.tets(t, k)) + 1];
+    for (Eigen::Index i = 0; i < n; ++i)
+      first[size_t(i) + 1] += first[size_t(i)];
+    incident.resize(size_t(first.back()));
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (Eigen::Index t = 0; t < nt; ++t)
+      for (int k = 0; k < 4; ++k)
+        incident[size_t(fill[size_t(mesh.tets(t, k))]++)] = int(t);
+  }
+};
+
+double sourceVolume(const TetMesh& mesh, int t)
+{
+  const auto& tet = mesh.tets.row(t);
+  const Eigen::Vector3d p0 = mesh.points.row(tet[0]).transpose();
+  return std::max(std::abs((mesh.points.row(tet[1]).transpose() - p0)
+                             .dot((mesh.points.row(tet[2]).transpose() - p0)
+                                    .cross(mesh.points.row(tet[3]).transpose() - p0))) / 6.0,
+    1e-300);
+}
+}
+
+Status untangleClusters(const TetMesh& source, const std::vector<unsigned char>& freeAxes,
+  Points& parameter, ClusterUntangleReport& report, const ClusterUntangleOptions& options)
+{
+  const auto start = std::chrono::steady_clock::now();
+  report = {};
+  const Eigen::Index n = source.points.rows(), nt = source.tets.rows();
+  if (Eigen::Index(freeAxes.size()) != n || parameter.rows() != n)
+    return Status::failure("the free axes or parameter positions do not match the mesh");
+  const VertexTets star(source);
+  Points& x = parameter;
+  const auto positive = [&](int t) {
+    const auto& tet = source.tets.row(t);
+    return orientation3d(&x(tet[0], 0), &x(tet[1], 0), &x(tet[2], 0), &x(tet[3], 0)) > 0;
+  };
+  std::vector<int> bad;
+  for (Eigen::Index t = 0; t < nt; ++t)
+    if (!positive(int(t)))
+      bad.push_back(int(t));
+  report.badBefore = int(bad.size());
+
+  // Clusters: bad tets that share a vertex (union-find over the bad list).
+  std::vector<int> parent(bad.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  const std::function<int(int)> root = [&](int i) {
+    return parent[size_t(i)] == i ? i : parent[size_t(i)] = root(parent[size_t(i)]);
+  };
+  {
+    std::unordered_map<int, int> seen; // vertex -> a bad tet's position in bad
+    for (size_t b = 0; b < bad.size(); ++b)
+      for (int k = 0; k < 4; ++k)
+      {
+        const auto [it, inserted] = seen.emplace(source.tets(bad[b], k), int(b));
+        if (!inserted)
+          parent[size_t(root(int(b)))] = root(it->second);
+      }
+  }
+  std::map<int, std::vector<int>> clusters;
+  for (size_t b = 0; b < bad.size(); ++b)
+    clusters[root(int(b))].push_back(bad[b]);
+  report.clusters = int(clusters.size());
+
+  std::vector<int> variableOf(static_cast<size_t>(n) * 3, -1);
+  std::vector<char> inRegion(static_cast<size_t>(n), 0), tetSeen(static_cast<size_t>(nt), 0);
+  for (const auto& entry : clusters)
+  {
+    const std::vector<int>& seeds = entry.second;
+    for (int rings = 1; rings <= options.maxRings; ++rings)
+    {
+      // The region: the vertices of the seed tets grown by rings - 1 rings.
+      std::vector<int> vertices;
+      for (int t : seeds)
+        for (int k = 0; k < 4; ++k)
+        {
+          const int i = source.tets(t, k);
+          if (!inRegion[size_t(i)])
+          {
+            inRegion[size_t(i)] = 1;
+            vertices.push_back(i);
+          }
+        }
+      for (int ring = 1; ring < rings; ++ring)
+      {
+        const size_t size = vertices.size();
+        for (size_t q = 0; q < size; ++q)
+          for (int k = star.first[size_t(vertices[q])]; k < star.first[size_t(vertices[q]) + 1]; ++k)
+            for (int c = 0; c < 4; ++c)
+            {
+              const int j = source.tets(star.incident[size_t(k)], c);
+              if (!inRegion[size_t(j)])
+              {
+                inRegion[size_t(j)] = 1;
+                vertices.push_back(j);
+              }
+            }
+      }
+      // Variables: the free coordinates of the region's vertices; tets: all around them.
+      int variables = 0;
+      for (int i : vertices)
+        for (int k = 0; k < 3; ++k)
+          if (freeAxes[size_t(i)] & (1u << k))
+            variableOf[size_t(i) * 3 + size_t(k)] = variables++;
+      std::vector<int> tets;
+      for (int i : vertices)
+        for (int k = star.first[size_t(i)]; k < star.first[size_t(i) + 1]; ++k)
+        {
+          const int t = star.incident[size_t(k)];
+          if (!tetSeen[size_t(t)])
+          {
+            tetSeen[size_t(t)] = 1;
+            tets.push_back(t);
+          }
+        }
+      const auto clear = [&]() {
+        for (int i : vertices)
+        {
+          inRegion[size_t(i)] = 0;
+          for (int k = 0; k < 3; ++k)
+            variableOf[size_t(i) * 3 + size_t(k)] = -1;
+        }
+        for (int t : tets)
+          tetSeen[size_t(t)] = 0;
+      };
+      if (variables == 0 || variables > options.maxVariables)
+      {
+        clear();
+        break;
+      }
+      int badBefore = 0;
+      for (int t : tets)
+        badBefore += !positive(t);
+      std::vector<double> volume(tets.size());
+      for (size_t q = 0; q < tets.size(); ++q)
+        volume[q] = sourceVolume(source, tets[q]);
+      const auto det = [&](const Points& y, size_t q) {
+        const auto& tet = source.tets.row(tets[q]);
+        const Eigen::Vector3d p0 = y.row(tet[0]).transpose();
+        return (y.row(tet[1]).transpose() - p0)
+                 .dot((y.row(tet[2]).transpose() - p0).cross(y.row(tet[3]).transpose() - p0)) /
+          (6.0 * volume[q]);
+      };
+      // Targets: tau for the tangled tets (a fraction of the mean det J of the positive
+      // ones), and no more than half its det J for a positive tet, as in the focused phase.
+      double sum = 0;
+      int count = 0;
+      std::vector<double> tau(tets.size());
+      for (size_t q = 0; q < tets.size(); ++q)
+      {
+        const double d = det(x, q);
+        if (d > 0)
+        {
+          sum += d;
+          ++count;
+        }
+      }
+      const double target = options.target * (count > 0 ? sum / count : 1.0);
+      for (size_t q = 0; q < tets.size(); ++q)
+      {
+        const double d = det(x, q);
+        tau[q] = d > 0 ? std::min(target, 0.5 * d) : target;
+      }
+      const auto penalty = [&](const Points& y) {
+        double p = 0;
+        for (size_t q = 0; q < tets.size(); ++q)
+        {
+          const double r = tau[q] - det(y, q);
+          if (r > 0)
+            p += r * r;
+        }
+        return p;
+      };
+      // Levenberg-Marquardt on the penalty: det J is affine in each vertex, so its
+      // linearization in all the region's coordinates at once is exact to first order.
+      Points y = x;
+      double q0 = penalty(y), mu = 1e-3, checkpoint = q0;
+      for (int iteration = 0; iteration < options.iterations && q0 > 0; ++iteration)
+      {
+        // Stalled: less than 1% lower than ten steps ago.
+        if (iteration > 0 && iteration % 10 == 0)
+        {
+          if (q0 > 0.99 * checkpoint)
+            break;
+          checkpoint = q0;
+        }
+        Eigen::MatrixXd H = Eigen::MatrixXd::Zero(variables, variables);
+        Eigen::VectorXd g = Eigen::VectorXd::Zero(variables);
+        static const int order[4][4] = { { 0, 1, 2, 3 }, { 1, 0, 3, 2 }, { 2, 3, 0, 1 }, { 3, 2, 1, 0 } };
+        std::vector<std::pair<int, double>> row;
+        for (size_t q = 0; q < tets.size(); ++q)
+        {
+          const double r = tau[q] - det(y, q);
+          if (r <= 0)
+            continue;
+          row.clear();
+          const auto& tet = source.tets.row(tets[q]);
+          for (int k = 0; k < 4; ++k)
+          {
+            const Eigen::Vector3d p1 = y.row(tet[order[k][1]]).transpose();
+            const Eigen::Vector3d p2 = y.row(tet[order[k][2]]).transpose();
+            const Eigen::Vector3d p3 = y.row(tet[order[k][3]]).transpose();
+            const Eigen::Vector3d gradient = -(p2 - p1).cross(p3 - p1) / (6.0 * volume[q]);
+            for (int c = 0; c < 3; ++c)
+            {
+              const int v = variableOf[size_t(tet[k]) * 3 + size_t(c)];
+              if (v >= 0)
+                row.emplace_back(v, gradient[c]);
+            }
+          }
+          for (const auto& [a, ga] : row)
+          {
+            g[a] -= r * ga;
+            for (const auto& [b, gb] : row)
+              H(a, b) += ga * gb;
+          }
+        }
+        const double scale = H.diagonal().maxCoeff() + 1e-300;
+        bool improved = false;
+        for (int attempt = 0; attempt < 12 && !improved; ++attempt, mu *= 10)
+        {
+          Eigen::MatrixXd A = H;
+          A.diagonal().array() += mu * scale;
+          const Eigen::VectorXd step = -A.ldlt().solve(g);
+          if (!step.allFinite())
+            continue;
+          Points z = y;
+          for (int i : vertices)
+            for (int k = 0; k < 3; ++k)
+            {
+              const int v = variableOf[size_t(i) * 3 + size_t(k)];
+              if (v >= 0) // the walls are hard: the step is projected into the cuboid
+                z(i, k) = options.box[k] > 0 ? std::clamp(z(i, k) + step[v], 0.0, options.box[k])
+                                             : z(i, k) + step[v];
+            }
+          const double q1 = penalty(z);
+          if (q1 < q0)
+          {
+            improved = q0 - q1 > 1e-14 * q0;
+            y = std::move(z);
+            q0 = q1;
+            mu = std::max(mu / 100, 1e-9);
+          }
+        }
+        ++report.iterations;
+        if (!improved)
+          break;
+      }
+      // Kept when the region has fewer tangled tets (exact predicate) and stays in the box.
+      Points kept = x;
+      for (int i : vertices)
+        x.row(i) = y.row(i);
+      int badAfter = 0;
+      for (int t : tets)
+        badAfter += !positive(t);
+      bool inside = true;
+      if (options.box.minCoeff() > 0)
+        for (int i : vertices)
+          for (int k = 0; k < 3; ++k)
+            inside = inside && x(i, k) >= 0 && x(i, k) <= options.box[k];
+      clear();
+      if (badAfter < badBefore && inside)
+      {
+        ++report.improvedClusters;
+        if (badAfter == 0)
+        {
+          ++report.solvedClusters;
+          break;
+        }
+      }
+      else
+        x = std::move(kept);
+    }
+  }
+  report.badAfter = 0;
+  for (Eigen::Index t = 0; t < nt; ++t)
+    report.badAfter += !positive(int(t));
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return Status::success();
 }

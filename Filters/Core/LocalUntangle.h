@@ -62,4 +62,33 @@ std::vector<unsigned char> freeAxesOfPatchMasks(const std::vector<unsigned char>
 Status untangleLocally(const TetMesh& source, const std::vector<unsigned char>& movable,
   Points& parameter, LocalUntangleReport& report, const LocalUntangleOptions& options = {},
   const ProgressCallback& progress = {});
+
+// Where single moves stay stuck (every vertex of a tangled tet alone has no position that
+// makes its star positive), the vertices of each cluster of tangled tets (tangled tets
+// sharing a vertex) and rings - 1 rings around them move together: Levenberg-Marquardt
+// on the same penalty, with every tet around them aiming at target times the mean det J
+// of their positive tets (a positive tet at no more than half its det J). det J is affine
+// in each vertex, so the linearization is exact vertex by vertex. A cluster's move is kept
+// only when its tets are fewer tangled (exact predicate) and its vertices stay in the
+// box; rings grow from 1 to maxRings until the cluster is untangled.
+struct ClusterUntangleOptions
+{
+  int maxRings = 3;
+  int iterations = 200;     // Levenberg-Marquardt steps per cluster and ring count
+  int maxVariables = 3000;  // a larger region is not tried (dense normal equations)
+  double target = 0.2;
+  Eigen::Vector3d box = Eigen::Vector3d::Zero();
+};
+
+struct ClusterUntangleReport
+{
+  int badBefore = 0, badAfter = 0;
+  int clusters = 0, improvedClusters = 0, solvedClusters = 0;
+  int iterations = 0;
+  double seconds = 0;
+};
+
+// Arguments as for untangleLocally (movable: the free axes of each vertex).
+Status untangleClusters(const TetMesh& source, const std::vector<unsigned char>& movable,
+  Points& parameter, ClusterUntangleReport& report, const ClusterUntangleOptions& options = {});
 }
