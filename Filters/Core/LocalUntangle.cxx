@@ -482,6 +482,8 @@ Status untangleClusters(const TetMesh& source, const std::vector<unsigned char>&
   for (const auto& entry : clusters)
   {
     const std::vector<int>& seeds = entry.second;
+    if (int(seeds.size()) > options.maxClusterTets)
+      continue;
     for (int rings = 1; rings <= options.maxRings; ++rings)
     {
       // The region: the vertices of the seed tets grown by rings - 1 rings.

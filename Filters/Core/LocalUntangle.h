@@ -75,7 +75,8 @@ struct ClusterUntangleOptions
 {
   int maxRings = 3;
   int iterations = 200;     // Levenberg-Marquardt steps per cluster and ring count
-  int maxVariables = 3000;  // a larger region is not tried (dense normal equations)
+  int maxVariables = 900;   // a larger region is not tried (dense normal equations)
+  int maxClusterTets = 40;  // larger clusters are left to the single moves
   double target = 0.2;
   Eigen::Vector3d box = Eigen::Vector3d::Zero();
 };
