@@ -9,9 +9,19 @@
 //     parameterize volume.vtu by bench/export_volume.py; replaces the surface and masks)
 //     hypre sweeps (comma lists, every combination runs): [--tolerance 1e-8,1e-10]
 //     [--theta 0.25,0.5] [--aggressive 0,1,2] [--agg-interp 4] [--coarsen 10]
-//     [--interp 6] [--pmax 4] [--relax -1,6]
+//     [--interp 6] [--pmax 4] [--relax -1,6] [--trunc 0,0.1] [--agg-pmax 0,4]
+//     [--agg-trunc 0,0.2] [--paths 1,2] [--coarse-size 9,200]
+//     [--no-overlap] [--w-cg-tolerance 1e-10] (solveHarmonicForms: w by Eigen CG beside
+//     u and v, or not; its tolerance)
+//     [--guess-hops] (start u and v from the hop-count interpolation between their patches)
+//   solver_bench - --volume mesh.bin --map-study 1e-5,1e-6,1e-7,1e-8 [--map-reference 1e-12]
+//     the whole map (solveHarmonicForms + integrateToCuboid + repairBijectivity) at each
+//     tolerance against the reference tolerance: max |u - u_ref| etc. in the unit cube,
+//     inverted tets before and after the repair, iterations, seconds. Nothing else runs.
+//     A tolerance of 0 is the direct solve (CHOLMOD).
 //
 // Every time is the minimum over the repeats (the machine may be shared).
+#include "Bijectivity.h"
 #include "CotangentStiffness.h"
 #include "CuboidMap.h"
 #include "HarmonicForms.h"
@@ -277,6 +287,38 @@ std::vector<Problem> harmonicProblems(
   return problems;
 }
 
+// A geometric start for a coordinate problem: d0 / (d0 + d1) with d0, d1 the hop counts
+// (breadth-first over the matrix's graph) to the zero and the one patch. Empty for w
+// (its free problem is the correction f2, whose natural start is zero).
+Eigen::VectorXd hopGuess(const ht::SparseMatrix& K, const Problem& p)
+{
+  const Eigen::Index n = K.rows();
+  if (p.load.size() == n)
+    return Eigen::VectorXd();
+  auto hops = [&](bool one) {
+    std::vector<int> d(size_t(n), -1), queue;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (p.fixed[size_t(i)] && (p.values[i] > 0.5) == one)
+      {
+        d[size_t(i)] = 0;
+        queue.push_back(int(i));
+      }
+    for (size_t head = 0; head < queue.size(); ++head)
+      for (ht::SparseMatrix::InnerIterator it(K, queue[head]); it; ++it)
+        if (d[size_t(it.row())] < 0)
+        {
+          d[size_t(it.row())] = d[size_t(queue[head])] + 1;
+          queue.push_back(int(it.row()));
+        }
+    return d;
+  };
+  const std::vector<int> d1 = hops(true), d0 = hops(false);
+  Eigen::VectorXd x(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    x[i] = double(d0[size_t(i)]) / std::max(1, d0[size_t(i)] + d1[size_t(i)]);
+  return x;
+}
+
 std::string json(double x)
 {
   if (!std::isfinite(x))
@@ -310,6 +352,16 @@ struct HypreParameter
       o.amg.maxInterpolationElements = k;
     else if (name == "relax")
       o.amg.relaxation = k;
+    else if (name == "trunc")
+      o.amg.truncation = value;
+    else if (name == "agg-pmax")
+      o.amg.aggressiveMaxElements = k;
+    else if (name == "agg-trunc")
+      o.amg.aggressiveTruncation = value;
+    else if (name == "paths")
+      o.amg.numPaths = k;
+    else if (name == "coarse-size")
+      o.amg.maxCoarseSize = k;
   }
 };
 
@@ -367,6 +419,111 @@ ht::Status eigenConjugateGradients(const ht::SparseMatrix& K, const std::vector<
                                      : ht::Status::failure("Eigen CG did not converge");
 }
 
+// The map at one tolerance: what the tolerance study compares.
+struct MapRun
+{
+  ht::HarmonicForms forms;
+  ht::CuboidMap map;
+  ht::Points repaired; // the parameter after the bijectivity repair
+  ht::BijectivityReport repair;
+  double formsSeconds = 0, cuboidSeconds = 0;
+};
+
+// solveHarmonicForms' options from the command line (--no-overlap, --w-cg-tolerance).
+ht::HarmonicFormsOptions formsOptions;
+
+bool runMap(const ht::TetMesh& mesh, const std::vector<unsigned char>& masks, double tolerance,
+  MapRun& run)
+{
+  ht::HarmonicFormsOptions options = formsOptions;
+  options.solve.tolerance = tolerance;
+  if (tolerance <= 0) // the direct solve
+    options.solve.solver =
+      ht::linearSolverAvailable(ht::LinearSolver::Cholmod) ? ht::LinearSolver::Cholmod : ht::LinearSolver::EigenLDLT;
+  auto start = Clock::now();
+  ht::Status ok = ht::solveHarmonicForms(mesh, masks, run.forms, {}, options);
+  run.formsSeconds = secondsSince(start);
+  if (ok)
+  {
+    start = Clock::now();
+    ok = ht::integrateToCuboid(mesh, masks, run.forms, {}, run.map);
+    run.cuboidSeconds = secondsSince(start);
+  }
+  if (ok)
+  {
+    run.repaired = run.map.parameter;
+    ok = ht::repairBijectivity(mesh, masks, run.map.scales, run.repaired, run.repair);
+  }
+  if (!ok)
+    std::cerr << "map at tolerance " << tolerance << ": " << ok.message << "\n";
+  return bool(ok);
+}
+
+int mapStudy(const ht::TetMesh& mesh, const std::vector<unsigned char>& masks,
+  const std::vector<double>& tolerances, double referenceTolerance)
+{
+  MapRun reference;
+  if (!runMap(mesh, masks, referenceTolerance, reference))
+    return 1;
+  // The mesh spacing in the unit cube, for scale: the median edge length of the map.
+  const auto edges = ht::tetEdges(mesh.tets);
+  std::vector<double> lengths(size_t(edges.rows()));
+  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+  {
+    const int a = edges(e, 0), b = edges(e, 1);
+    lengths[size_t(e)] = Eigen::Vector3d(reference.map.u[b] - reference.map.u[a],
+      reference.map.v[b] - reference.map.v[a], reference.map.w[b] - reference.map.w[a])
+                           .norm();
+  }
+  std::sort(lengths.begin(), lengths.end());
+  std::cout << "{\n  \"vertices\": " << mesh.points.rows() << ", \"tets\": " << mesh.tets.rows()
+            << ", \"edge_length_unit_cube\": {\"min\": " << json(lengths.front())
+            << ", \"p01\": " << json(lengths[lengths.size() / 100])
+            << ", \"median\": " << json(lengths[lengths.size() / 2]) << "},\n  \"runs\": [\n";
+  std::vector<double> all = tolerances;
+  all.push_back(referenceTolerance);
+  for (size_t k = 0; k < all.size(); ++k)
+  {
+    MapRun own;
+    const bool isReference = k + 1 == all.size();
+    if (!isReference && !runMap(mesh, masks, all[k], own))
+      return 1;
+    const MapRun& r = isReference ? reference : own;
+    double du = (r.map.u - reference.map.u).cwiseAbs().maxCoeff();
+    double dv = (r.map.v - reference.map.v).cwiseAbs().maxCoeff();
+    double dw = (r.map.w - reference.map.w).cwiseAbs().maxCoeff();
+    double repairedDifference = 0;
+    for (int c = 0; c < 3; ++c)
+      repairedDifference = std::max(repairedDifference,
+        ((r.repaired.col(c) - reference.repaired.col(c)) / reference.map.scales[c])
+          .cwiseAbs()
+          .maxCoeff());
+    const ht::SolveInfo* infos[3] = { &r.forms.solveU, &r.forms.solveV, &r.forms.solveW };
+    std::cout << (k ? ",\n" : "") << "    {\"tolerance\": " << json(all[k])
+              << ", \"max_abs_difference\": {\"u\": " << json(du) << ", \"v\": " << json(dv)
+              << ", \"w\": " << json(dw) << ", \"after_repair\": " << json(repairedDifference)
+              << "}, \"scales\": [" << json(r.map.scales[0]) << ", " << json(r.map.scales[1])
+              << ", " << json(r.map.scales[2]) << "], \"inverted_before_repair\": "
+              << r.map.quality.inverted << ", \"inverted_after_repair\": "
+              << r.repair.invertedAfter << ", \"outside_after_repair\": " << r.repair.outsideAfter
+              << ", \"iterations\": [";
+    for (int s = 0; s < 3; ++s)
+      std::cout << (s ? ", " : "") << infos[s]->iterations;
+    std::cout << "], \"residuals\": [";
+    for (int s = 0; s < 3; ++s)
+      std::cout << (s ? ", " : "") << json(infos[s]->relativeResidual);
+    std::cout << "], \"solve_seconds\": [";
+    for (int s = 0; s < 3; ++s)
+      std::cout << (s ? ", " : "") << json(infos[s]->seconds);
+    std::cout << "], \"forms_seconds\": " << json(r.formsSeconds)
+              << ", \"cuboid_seconds\": " << json(r.cuboidSeconds)
+              << ", \"repair_seconds\": " << json(r.repair.seconds) << "}";
+    std::cout.flush();
+  }
+  std::cout << "\n  ]\n}\n";
+  return 0;
+}
+
 ht::LinearSolver parseBackend(const std::string& name)
 {
   if (name == "eigen-cg")
@@ -406,8 +563,15 @@ int main(int argc, char** argv)
     { "interp", { double(defaults.amg.interpolation) } },
     { "pmax", { double(defaults.amg.maxInterpolationElements) } },
     { "relax", { double(defaults.amg.relaxation) } },
+    { "trunc", { defaults.amg.truncation } },
+    { "agg-pmax", { double(defaults.amg.aggressiveMaxElements) } },
+    { "agg-trunc", { defaults.amg.aggressiveTruncation } },
+    { "paths", { double(defaults.amg.numPaths) } },
+    { "coarse-size", { double(defaults.amg.maxCoarseSize) } },
   };
-  bool pipeline = true;
+  bool pipeline = true, guessHops = false;
+  std::vector<double> studyTolerances;
+  double studyReference = 1e-12;
   for (int a = 2; a < argc; ++a)
   {
     const std::string key = argv[a];
@@ -440,6 +604,16 @@ int main(int argc, char** argv)
       cache = next();
     else if (key == "--volume")
       volume = next();
+    else if (key == "--map-study")
+      studyTolerances = numbers(next());
+    else if (key == "--map-reference")
+      studyReference = std::stod(next());
+    else if (key == "--no-overlap")
+      formsOptions.overlapW = false;
+    else if (key == "--w-cg-tolerance")
+      formsOptions.wCGTolerance = std::stod(next());
+    else if (key == "--guess-hops")
+      guessHops = true;
     else if (key == "--no-pipeline")
       pipeline = false;
     else
@@ -498,6 +672,9 @@ int main(int argc, char** argv)
   const auto masks = maskKind == "volume" ? volumeMasks
     : maskKind == "dominant"              ? dominantAxisMasks(tets)
                                           : slabMasks(tets);
+
+  if (!studyTolerances.empty())
+    return mapStudy(mesh, masks, studyTolerances, studyReference);
 
   ht::TetGeometry geometry;
   const Timing geometryTime = minTime(repeat, [&] { geometry = ht::computeTetGeometry(mesh); });
@@ -597,10 +774,19 @@ int main(int argc, char** argv)
         for (int r = 0; r < repeat; ++r)
         {
           const double cpu = cpuSeconds();
-          ok = eigenCg ? eigenConjugateGradients(K, problems[p].fixed, problems[p].values,
-                           problems[p].load, o.tolerance, x, info)
-                       : ht::solveDirichlet(
-                           K, problems[p].fixed, problems[p].values, problems[p].load, x, &info, o);
+          if (eigenCg)
+            ok = eigenConjugateGradients(K, problems[p].fixed, problems[p].values,
+              problems[p].load, o.tolerance, x, info);
+          else
+          {
+            ht::PreparedDirichlet prepared;
+            ht::prepareDirichlet(
+              K, problems[p].fixed, problems[p].values, problems[p].load, prepared, o);
+            const Eigen::VectorXd guess = guessHops ? hopGuess(K, problems[p]) : Eigen::VectorXd();
+            if (guess.size())
+              ht::setInitialGuess(prepared, guess);
+            ok = ht::solvePreparedDirichlet(prepared, x, &info, o);
+          }
           bestCpu = std::min(bestCpu, cpuSeconds() - cpu);
           if (!ok)
             failure = ok.message;
@@ -638,7 +824,7 @@ int main(int argc, char** argv)
     double firstSeconds = 0, scale = 0, integrate = 0, quality = 0, assembly = 1e300;
     for (int r = 0; r < repeat; ++r)
     {
-      const Timing f = minTime(1, [&] { ok = ht::solveHarmonicForms(mesh, masks, forms); });
+      const Timing f = minTime(1, [&] { ok = ht::solveHarmonicForms(mesh, masks, forms, {}, formsOptions); });
       if (!ok)
       {
         std::cerr << "solveHarmonicForms: " << ok.message << "\n";
@@ -674,6 +860,10 @@ int main(int argc, char** argv)
               << forms.solveU.solver << "\""
               << ", \"iterations\": [" << forms.solveU.iterations << ", " << forms.solveV.iterations
               << ", " << forms.solveW.iterations << "]"
+              << ", \"w_overlapped\": " << (forms.solveW.overlapped ? "true" : "false")
+              << ", \"w_own_seconds\": " << json(forms.solveW.ownSeconds)
+              << ", \"solve_seconds\": [" << json(forms.solveU.seconds) << ", "
+              << json(forms.solveV.seconds) << ", " << json(forms.solveW.seconds) << "]"
               << ", \"integrate_to_cuboid_seconds\": " << json(cuboidTime.wall)
               << ", \"integrate_to_cuboid_cpu\": " << json(cuboidTime.cpu)
               << ", \"scale_seconds\": " << json(scale)

@@ -131,21 +131,70 @@ Status solveHarmonicForms(const TetMesh& mesh, const std::vector<unsigned char>&
   const char* names[3] = { "solving u: ", "solving v: ", "solving the exact correction of w: " };
   const char* stages[3] = { "solve u", "solve v", "solve w" };
   const double fractions[3] = { 0.1, 0.4, 0.7 };
+  // w on the second core (Eigen CG, no hypre call) while u and v go through hypre here.
+  int freeW = 0;
+  for (char f : fixed[2])
+    freeW += !f;
+  const bool hypreSolves = linearSolverAvailable(LinearSolver::Hypre) &&
+    (options.solve.solver == LinearSolver::Hypre ||
+      (options.solve.solver == LinearSolver::Automatic &&
+        freeW >= options.solve.hypreMinFreeVertices));
+  const bool overlap = options.overlapW && hypreSolves;
+  SolveOptions cgOptions = options.solve;
+  cgOptions.solver = LinearSolver::EigenCG;
+  cgOptions.tolerance = options.wCGTolerance;
+  Status wStatus;
+  double wOwnSeconds = 0;
+  std::future<void> wJob;
+  if (overlap)
+    wJob = std::async(std::launch::async, [&] {
+      const auto t0 = std::chrono::steady_clock::now();
+      load = -(stiffness * h);
+      prepareDirichlet(stiffness, fixed[2], values[2], load, prepared[2], cgOptions);
+      wStatus = solvePreparedDirichlet(prepared[2], f2, &forms.solveW, cgOptions);
+      prepared[2] = PreparedDirichlet();
+      wOwnSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }); // joined below, or by the future's destructor on an early return
   prepare(0);
   std::future<void> next;
-  for (int k = 0; k < 3; ++k)
+  for (int k = 0; k < (overlap ? 2 : 3); ++k)
   {
     if (next.valid())
       next.get();
     if (!reportProgress(progress, fractions[k], stages[k]))
       return Status::failure("cancelled");
-    if (k < 2)
+    if (k + 1 < (overlap ? 2 : 3))
       next = ahead(k + 1); // joined by the next pass or by the future's destructor
     const Status ok = solvePreparedDirichlet(
       prepared[k], *solutions[k], infos[k], options.solve, k > 0);
     if (!ok)
       return Status::failure(names[k] + ok.message);
     prepared[k] = PreparedDirichlet(); // free the block before the next one is solved
+  }
+  if (overlap)
+  {
+    if (!reportProgress(progress, fractions[2], stages[2]))
+      return Status::failure("cancelled");
+    const auto waitStart = std::chrono::steady_clock::now();
+    wJob.get();
+    const double wait =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - waitStart).count();
+    if (wStatus)
+    {
+      forms.solveW.overlapped = true;
+      forms.solveW.ownSeconds = wOwnSeconds;
+      forms.solveW.seconds = wait;
+    }
+    else
+    {
+      // CG did not converge (or failed): w through hypre after all.
+      prepare(2);
+      const Status ok = solvePreparedDirichlet(prepared[2], f2, &forms.solveW, options.solve);
+      if (!ok)
+        return Status::failure(names[2] + ok.message);
+      prepared[2] = PreparedDirichlet();
+    }
   }
   // Back to the mesh's vertex order.
   for (Eigen::VectorXd* x : { &forms.u, &forms.v, &forms.h, &forms.f2 })

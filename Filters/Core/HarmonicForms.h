@@ -34,6 +34,11 @@ struct HarmonicForms
 struct HarmonicFormsOptions
 {
   SolveOptions solve; // the linear solver of the three Dirichlet problems (see HarmonicSolve.h)
+  // When u and v go to hypre (one core: see docs/decisions.md, section 20), w is solved
+  // meanwhile on a second thread by Eigen's conjugate gradients (no hypre call), to
+  // wCGTolerance; if that fails, by hypre after v. Off: the three in turn through hypre.
+  bool overlapW = false;
+  double wCGTolerance = 1e-10;
 };
 
 // patchMasks: #V bitmasks, bit p set when the vertex lies on patch p (see Mesh.h).

@@ -10,6 +10,7 @@
 #ifdef HT_HAVE_CHOLMOD
 #include <Eigen/CholmodSupport>
 #endif
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 
 #ifdef HT_HAVE_HYPRE
@@ -45,6 +46,7 @@ struct FreeSystem
   std::vector<int> rowStart, columns;
   std::vector<double> entries;
   Eigen::VectorXd rhs;
+  Eigen::VectorXd guess;          // the iterative start, empty for zero
   std::vector<char> touchesFixed; // row has a nonzero coupling to a fixed vertex
 
   Eigen::Map<const SparseMatrix> matrix() const
@@ -134,6 +136,29 @@ Status solveDirect(
   x = solver.solve(system.rhs);
   if (solver.info() != Eigen::Success)
     return Status::failure("the linear solve failed");
+  return Status::success();
+}
+
+// Conjugate gradients with the diagonal preconditioner on the full symmetric free block;
+// stops at ||K_ff x_f - b_f|| / ||b_f|| <= tolerance (Eigen's rule, as hypre's with
+// HYPRE_PCGSetTwoNorm). Pure Eigen on the calling thread: safe beside a hypre solve.
+Status solveConjugateGradients(const FreeSystem& system, const SolveOptions& options,
+  Eigen::VectorXd& x, SolveInfo& info, Clock::time_point start)
+{
+  Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper> cg;
+  cg.setTolerance(options.tolerance);
+  cg.setMaxIterations(options.maxIterationsCG);
+  cg.compute(system.matrix());
+  info.setupSeconds = secondsSince(start);
+  if (system.guess.size() == system.size)
+    x = cg.solveWithGuess(system.rhs, system.guess);
+  else
+    x = cg.solve(system.rhs);
+  info.iterations = int(cg.iterations());
+  if (cg.info() != Eigen::Success)
+    return Status::failure("conjugate gradients did not converge: relative residual " +
+      std::to_string(cg.error()) + " after " + std::to_string(cg.iterations()) +
+      " iterations");
   return Status::success();
 }
 
@@ -255,7 +280,13 @@ std::string shortNumber(double x)
 // numbers in docs/decisions.md): the hierarchy of u preconditioning v and w took 140-175
 // PCG iterations instead of 23-24, the Neumann matrix K + eps diag(K) 64-105.
 // Accuracy: max |x - x_cholmod| was 4-7x the tolerance (93k and 297k vertices) and up to
-// 21x with dominant-axis patches; 1e-10 keeps it below 3e-9.
+// 21x with dominant-axis patches; the default 1e-12 is chosen by the inverted tets of the
+// map (SolveOptions::tolerance). Cheaper setups measured on the pipeline's armadillo
+// (95,203 vertices, Morton order, 1e-10, load 2.8-3.3, s for u + v + w, min of 5):
+// defaults 0.84-0.87; pmax 3 0.88; aggressive P at most 3-4 entries 0.85; with pmax 3 too
+// 0.85; ext+i MM (17) with pmax 3 0.86; 2 aggressive levels with 4-entry P 1.04 (31-38
+// iterations), with 2 paths 1.00; HMIS 1.61 and truncation 0.1 0.98 (load 3.8); a
+// coarsest level of up to 200 rows 1.25: none pays, the setups stay about 0.11-0.13 s.
 Status solveHypre(const FreeSystem& system, const SolveOptions& options, Eigen::VectorXd& x,
   SolveInfo& info, Clock::time_point start)
 {
@@ -287,10 +318,11 @@ Status solveHypre(const FreeSystem& system, const SolveOptions& options, Eigen::
   HYPRE_ParCSRMatrix A = nullptr;
   HYPRE_IJMatrixGetObject(h.matrix, reinterpret_cast<void**>(&A));
 
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system.size);
+  const Eigen::VectorXd start0 =
+    system.guess.size() == system.size ? system.guess : Eigen::VectorXd::Zero(system.size);
   HYPRE_ParVector b = nullptr, solution = nullptr;
   for (auto [vector, data, object] :
-    { std::tuple(&h.rhs, system.rhs.data(), &b), std::tuple(&h.x, zero.data(), &solution) })
+    { std::tuple(&h.rhs, system.rhs.data(), &b), std::tuple(&h.x, start0.data(), &solution) })
   {
     HYPRE_IJVectorCreate(comm, 0, last, vector);
     HYPRE_IJVectorSetObjectType(*vector, HYPRE_PARCSR);
@@ -313,6 +345,11 @@ Status solveHypre(const FreeSystem& system, const SolveOptions& options, Eigen::
   HYPRE_BoomerAMGSetAggInterpType(h.amg, amg.aggressiveInterpolation);
   if (amg.relaxation >= 0)
     HYPRE_BoomerAMGSetRelaxType(h.amg, amg.relaxation);
+  HYPRE_BoomerAMGSetTruncFactor(h.amg, amg.truncation);
+  HYPRE_BoomerAMGSetAggPMaxElmts(h.amg, amg.aggressiveMaxElements);
+  HYPRE_BoomerAMGSetAggTruncFactor(h.amg, amg.aggressiveTruncation);
+  HYPRE_BoomerAMGSetNumPaths(h.amg, amg.numPaths);
+  HYPRE_BoomerAMGSetMaxCoarseSize(h.amg, amg.maxCoarseSize);
   HYPRE_BoomerAMGSetNumSweeps(h.amg, 1);
   HYPRE_BoomerAMGSetMaxIter(h.amg, 1); // one V-cycle per PCG step
   HYPRE_BoomerAMGSetTol(h.amg, 0.0);
@@ -370,6 +407,8 @@ const char* linearSolverName(LinearSolver solver)
       return "cholmod";
     case LinearSolver::EigenLDLT:
       return "eigen-ldlt";
+    case LinearSolver::EigenCG:
+      return "eigen-cg";
   }
   return "invalid";
 }
@@ -380,6 +419,7 @@ bool linearSolverAvailable(LinearSolver solver)
   {
     case LinearSolver::Automatic:
     case LinearSolver::EigenLDLT:
+    case LinearSolver::EigenCG:
       return true;
     case LinearSolver::Hypre:
 #ifdef HT_HAVE_HYPRE
@@ -438,7 +478,8 @@ Status prepareDirichlet(const SparseMatrix& stiffness, const std::vector<char>& 
   if (!linearSolverAvailable(d.backend))
     return fail(std::string("solveDirichlet: the ") + linearSolverName(d.backend) +
       " backend is not compiled in");
-  if (d.backend == LinearSolver::Hypre && !(options.tolerance > 0 && options.maxIterations > 0))
+  if ((d.backend == LinearSolver::Hypre && !(options.tolerance > 0 && options.maxIterations > 0)) ||
+    (d.backend == LinearSolver::EigenCG && !(options.tolerance > 0 && options.maxIterationsCG > 0)))
     return fail("solveDirichlet: the iterative tolerance and iteration limit must be positive");
   d.values = values;
   for (Eigen::Index i = 0; i < n; ++i)
@@ -460,6 +501,22 @@ Status prepareDirichlet(const SparseMatrix& stiffness, const std::vector<char>& 
   d.status = Status::success();
   d.seconds = secondsSince(start);
   return d.status;
+}
+
+Status setInitialGuess(PreparedDirichlet& prepared, const Eigen::VectorXd& guess)
+{
+  if (!prepared.data)
+    return Status::failure("setInitialGuess: the problem was not prepared");
+  PreparedDirichlet::Data& d = *prepared.data;
+  if (guess.size() != Eigen::Index(d.freeIndex.size()))
+    return Status::failure("setInitialGuess: one value per vertex is needed");
+  if (!guess.allFinite())
+    return Status::failure("setInitialGuess: the guess is not finite");
+  d.system.guess.resize(d.freeCount);
+  for (size_t i = 0; i < d.freeIndex.size(); ++i)
+    if (d.freeIndex[i] >= 0)
+      d.system.guess[d.freeIndex[i]] = guess[Eigen::Index(i)];
+  return Status::success();
 }
 
 Status solvePreparedDirichlet(const PreparedDirichlet& prepared, Eigen::VectorXd& solution,
@@ -507,6 +564,10 @@ Status solvePreparedDirichlet(const PreparedDirichlet& prepared, Eigen::VectorXd
       ok = solveDirect<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Upper>>(
         system, x, report, origin);
 #endif
+      break;
+    case LinearSolver::EigenCG:
+      report.solver = "eigen-cg-jacobi";
+      ok = solveConjugateGradients(system, options, x, report, origin);
       break;
     default:
       report.solver = "eigen-simplicial-ldlt";

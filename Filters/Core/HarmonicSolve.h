@@ -8,6 +8,10 @@
 //             iterative: stops at ||K_ff x_f - b_f|| / ||b_f|| <= tolerance.
 //   Cholmod   supernodal Cholesky (SuiteSparse CHOLMOD, when built with it).
 //   EigenLDLT Eigen's SimplicialLDLT (always available; slow on large meshes).
+//   EigenCG   Eigen's conjugate gradients with the diagonal preconditioner, one thread
+//             (always available; no hypre call, so it may run beside a hypre solve:
+//             solveHarmonicForms solves w with it on the second core); iterative, with
+//             the same stopping rule as Hypre. Never picked by Automatic.
 //   Automatic Hypre above hypreMinFreeVertices free vertices, else Cholmod, else EigenLDLT.
 #pragma once
 
@@ -24,10 +28,11 @@ enum class LinearSolver
   Automatic,
   Hypre,
   Cholmod,
-  EigenLDLT
+  EigenLDLT,
+  EigenCG
 };
 
-// "automatic", "hypre", "cholmod", "eigen-ldlt".
+// "automatic", "hypre", "cholmod", "eigen-ldlt", "eigen-cg".
 const char* linearSolverName(LinearSolver solver);
 // Whether the backend was compiled in (Automatic and EigenLDLT always are).
 bool linearSolverAvailable(LinearSolver solver);
@@ -43,16 +48,24 @@ struct AmgOptions
   int maxInterpolationElements = 4;
   int aggressiveInterpolation = 4; // 4: multipass
   int relaxation = -1;             // -1: hypre's default (l1 Gauss-Seidel forward/backward)
+  double truncation = 0;           // interpolation truncation factor (0: none)
+  int aggressiveMaxElements = 0;   // entries per row of the aggressive (multipass) P; 0: all
+  double aggressiveTruncation = 0; // truncation factor of the aggressive P (0: none)
+  int numPaths = 1;                // paths for a strong connection in aggressive coarsening
+  int maxCoarseSize = 9;           // coarsest level at most this many rows (hypre's default)
 };
 
 struct SolveOptions
 {
   LinearSolver solver = LinearSolver::Automatic;
-  // Iterative backends: relative residual ||K_ff x_f - b_f|| / ||b_f|| to reach. The error
-  // against a direct solve measured 4-20x this (see HarmonicSolve.cxx): 1e-10 keeps it
-  // below 1e-8 with a margin; 1e-8 would not.
-  double tolerance = 1e-10;
-  int maxIterations = 200;
+  // Iterative backends: relative residual ||K_ff x_f - b_f|| / ||b_f|| to reach. Chosen by
+  // its effect on the map (docs/decisions.md, section 21): on armadillo at 95k vertices the
+  // map has edges down to 1e-12 of the unit cube, and the inverted tets before / after the
+  // repair were 3176 / 102 at 1e-8, 2001 / 12 at 1e-10, 1953 / 12 at 1e-11, 1953 / 8 at
+  // 1e-12 and with the direct solve (CHOLMOD). 1e-12 costs 30 PCG iterations instead of 24.
+  double tolerance = 1e-12;
+  int maxIterations = 200; // Hypre's PCG
+  int maxIterationsCG = 20000; // EigenCG (Jacobi needs hundreds to thousands)
   // Automatic picks Hypre from this many free vertices on. Measured (CPU s per solve,
   // hypre / CHOLMOD / Eigen LDLT): 5.5k vertices 0.018 / 0.031 / 0.025, 11k 0.04 / 0.11 /
   // 0.28, 93k 0.44 / 0.86 / 3.2, 297k 2.3 / 17 / -. Smaller systems stay direct (exact, ms).
@@ -62,7 +75,7 @@ struct SolveOptions
 
 struct SolveInfo
 {
-  // "hypre-boomeramg-pcg", "cholmod-supernodal" or "eigen-simplicial-ldlt".
+  // "hypre-boomeramg-pcg", "cholmod-supernodal", "eigen-simplicial-ldlt" or "eigen-cg-jacobi".
   const char* solver = "";
   LinearSolver backend = LinearSolver::Automatic; // the backend that ran
   int iterations = 0;                             // PCG iterations (0 for direct backends)
@@ -74,6 +87,10 @@ struct SolveInfo
   // in seconds when the problem was prepared ahead (on another thread, see below).
   double prepareSeconds = 0;
   bool preparedAhead = false;
+  // Solved on another thread beside other solves (solveHarmonicForms' w): seconds is then
+  // the wall time it added after the others had finished, ownSeconds its own wall time.
+  bool overlapped = false;
+  double ownSeconds = 0;
 };
 
 // stiffness: #V by #V, symmetric; isFixed: #V flags; values: #V, read on fixed vertices
@@ -97,6 +114,9 @@ struct PreparedDirichlet
 Status prepareDirichlet(const SparseMatrix& stiffness, const std::vector<char>& isFixed,
   const Eigen::VectorXd& values, const Eigen::VectorXd& load, PreparedDirichlet& prepared,
   const SolveOptions& options = {});
+// The iterative backend's starting point (#V; read on free vertices; the direct backends
+// ignore it). Without one it starts from zero on the free vertices.
+Status setInitialGuess(PreparedDirichlet& prepared, const Eigen::VectorXd& guess);
 // preparedAhead: report the preparation as overlapped (not in SolveInfo::seconds).
 Status solvePreparedDirichlet(const PreparedDirichlet& prepared, Eigen::VectorXd& solution,
   SolveInfo* info = nullptr, const SolveOptions& options = {}, bool preparedAhead = false);

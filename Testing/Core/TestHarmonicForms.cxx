@@ -108,6 +108,34 @@ TEST(HarmonicForms, OneFormRouteEqualsDirectSolveOnBall)
   EXPECT_LT(forms.solveW.relativeResidual, 1e-10);
 }
 
+// w by conjugate gradients on a second thread beside hypre's u and v gives the same forms.
+TEST(HarmonicForms, OverlappedWMatchesTheSequentialSolves)
+{
+  ht::TetrahedralizeResult ball;
+  ASSERT_TRUE(ht::tetrahedralize(ht::testing::icosphere(3), {}, ball).ok);
+  const auto masks = dominantAxisMasks(ball.mesh, ball.surfacePointOfVertex);
+  ht::HarmonicFormsOptions sequential, overlapped;
+  sequential.solve.hypreMinFreeVertices = overlapped.solve.hypreMinFreeVertices = 10;
+  sequential.overlapW = false;
+  overlapped.overlapW = true;
+  ht::HarmonicForms a, b;
+  ht::Status ok = ht::solveHarmonicForms(ball.mesh, masks, a, {}, sequential);
+  ASSERT_TRUE(ok.ok) << ok.message;
+  ok = ht::solveHarmonicForms(ball.mesh, masks, b, {}, overlapped);
+  ASSERT_TRUE(ok.ok) << ok.message;
+  EXPECT_FALSE(a.solveW.overlapped);
+  if (!ht::linearSolverAvailable(ht::LinearSolver::Hypre))
+    return; // no hypre: nothing runs beside
+  EXPECT_TRUE(b.solveW.overlapped);
+  EXPECT_STREQ(b.solveW.solver, "eigen-cg-jacobi");
+  EXPECT_STREQ(b.solveU.solver, "hypre-boomeramg-pcg");
+  EXPECT_GT(b.solveW.ownSeconds, 0.0);
+  EXPECT_EQ(a.u, b.u); // u and v: the same hypre solves
+  EXPECT_EQ(a.v, b.v);
+  EXPECT_LT((a.w - b.w).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT(b.solveW.relativeResidual, 1e-9);
+}
+
 TEST(HarmonicForms, ReportsMissingAndOverlappingPatches)
 {
   const Eigen::Vector3d size(1, 1, 1);

@@ -14,7 +14,8 @@ std::vector<ht::LinearSolver> availableBackends()
 {
   std::vector<ht::LinearSolver> backends;
   for (ht::LinearSolver s :
-    { ht::LinearSolver::Hypre, ht::LinearSolver::Cholmod, ht::LinearSolver::EigenLDLT })
+    { ht::LinearSolver::Hypre, ht::LinearSolver::Cholmod, ht::LinearSolver::EigenLDLT,
+      ht::LinearSolver::EigenCG })
     if (ht::linearSolverAvailable(s))
       backends.push_back(s);
   return backends;
@@ -83,7 +84,7 @@ void expectBackendsAgree(const ht::SparseMatrix& K, const Problem& p)
     ASSERT_TRUE(ok.ok) << ht::linearSolverName(backend) << ": " << ok.message;
     EXPECT_EQ(info.backend, backend);
     EXPECT_LT(info.relativeResidual, 1e-9) << ht::linearSolverName(backend);
-    if (backend == ht::LinearSolver::Hypre)
+    if (backend == ht::LinearSolver::Hypre || backend == ht::LinearSolver::EigenCG)
       EXPECT_GT(info.iterations, 0);
     else
       EXPECT_EQ(info.iterations, 0);
@@ -259,4 +260,47 @@ TEST(HarmonicSolve, AutomaticPicksTheIterativeSolverForLargeSystemsOnly)
   EXPECT_EQ(info.backend,
     ht::linearSolverAvailable(ht::LinearSolver::Hypre) ? ht::LinearSolver::Hypre : info.backend);
   EXPECT_LT((x - mesh.points.col(1)).cwiseAbs().maxCoeff(), 1e-8);
+}
+
+TEST(HarmonicSolve, IterativeBackendsStartFromTheGuess)
+{
+  const ht::TetMesh mesh = perturbedCube(8);
+  const ht::SparseMatrix K = stiffnessOf(mesh);
+  const Problem p = slabProblem(mesh, 2, 1e-12);
+  for (ht::LinearSolver backend : { ht::LinearSolver::Hypre, ht::LinearSolver::EigenCG })
+  {
+    if (!ht::linearSolverAvailable(backend))
+      continue;
+    ht::SolveOptions options;
+    options.solver = backend;
+    Eigen::VectorXd cold, warm;
+    ht::SolveInfo coldInfo, warmInfo;
+    ASSERT_TRUE(ht::solveDirichlet(K, p.fixed, p.values, p.load, cold, &coldInfo, options).ok);
+    // Started from a slightly perturbed solution, fewer iterations reach the same answer.
+    Eigen::VectorXd guess = cold;
+    for (Eigen::Index i = 0; i < guess.size(); ++i)
+      guess[i] += 1e-6 * std::sin(double(i));
+    ht::PreparedDirichlet prepared;
+    ASSERT_TRUE(ht::prepareDirichlet(K, p.fixed, p.values, p.load, prepared, options).ok);
+    ASSERT_TRUE(ht::setInitialGuess(prepared, guess).ok);
+    ASSERT_TRUE(ht::solvePreparedDirichlet(prepared, warm, &warmInfo, options).ok)
+      << ht::linearSolverName(backend);
+    EXPECT_LT(warmInfo.iterations, coldInfo.iterations) << ht::linearSolverName(backend);
+    EXPECT_LT((warm - cold).cwiseAbs().maxCoeff(), 1e-9) << ht::linearSolverName(backend);
+    EXPECT_FALSE(ht::setInitialGuess(prepared, Eigen::VectorXd::Zero(3)).ok);
+  }
+}
+
+TEST(HarmonicSolve, ConjugateGradientsReportNonConvergence)
+{
+  const ht::TetMesh mesh = perturbedCube(6);
+  const ht::SparseMatrix K = stiffnessOf(mesh);
+  const Problem p = slabProblem(mesh, 0, 1e-12);
+  ht::SolveOptions options;
+  options.solver = ht::LinearSolver::EigenCG;
+  options.maxIterationsCG = 2;
+  Eigen::VectorXd x;
+  const ht::Status ok = ht::solveDirichlet(K, p.fixed, p.values, p.load, x, nullptr, options);
+  EXPECT_FALSE(ok.ok);
+  EXPECT_NE(ok.message.find("did not converge"), std::string::npos) << ok.message;
 }
