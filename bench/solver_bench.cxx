@@ -11,7 +11,7 @@
 //     [--theta 0.25,0.5] [--aggressive 0,1,2] [--agg-interp 4] [--coarsen 10]
 //     [--interp 6] [--pmax 4] [--relax -1,6] [--trunc 0,0.1] [--agg-pmax 0,4]
 //     [--agg-trunc 0,0.2] [--paths 1,2] [--coarse-size 9,200]
-//     [--no-overlap] [--w-cg-tolerance 1e-10] (solveHarmonicForms: w by Eigen CG beside
+//     [--overlap|--no-overlap] [--w-cg-tolerance 1e-12] (solveHarmonicForms: w by Eigen CG beside
 //     u and v, or not; its tolerance)
 //     [--guess-hops] (start u and v from the hop-count interpolation between their patches)
 //   solver_bench - --volume mesh.bin --map-study 1e-5,1e-6,1e-7,1e-8 [--map-reference 1e-12]
@@ -610,6 +610,8 @@ int main(int argc, char** argv)
       studyReference = std::stod(next());
     else if (key == "--no-overlap")
       formsOptions.overlapW = false;
+    else if (key == "--overlap")
+      formsOptions.overlapW = true;
     else if (key == "--w-cg-tolerance")
       formsOptions.wCGTolerance = std::stod(next());
     else if (key == "--guess-hops")

@@ -38,7 +38,7 @@ struct HarmonicFormsOptions
   // meanwhile on a second thread by Eigen's conjugate gradients (no hypre call), to
   // wCGTolerance; if that fails, by hypre after v. Off: the three in turn through hypre.
   bool overlapW = false;
-  double wCGTolerance = 1e-10;
+  double wCGTolerance = 1e-12;
 };
 
 // patchMasks: #V bitmasks, bit p set when the vertex lies on patch p (see Mesh.h).
