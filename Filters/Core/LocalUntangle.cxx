@@ -131,7 +131,10 @@ public:
       moved = std::min(moved, forms_[k].b + forms_[k].a.dot(delta));
     const Eigen::RowVector3d old = x_.row(i);
     x_.row(i) += delta.transpose();
-    if (focused && badAround(i) >= badBefore)
+    // Kept when fewer of its tets are tangled, or when it came back into the cuboid
+    // without tangling more.
+    const int badNow = focused ? badAround(i) : 0;
+    if (focused && badNow >= badBefore && !(outside && badNow == badBefore))
     {
       x_.row(i) = old;
       return false;

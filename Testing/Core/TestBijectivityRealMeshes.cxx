@@ -1,0 +1,157 @@
+// The bijectivity repair on every real mesh of the shared data folder, at the default
+// size and at a coarse one (15,000 target vertices), through the core pipeline: TetGen,
+// partition (principal axes; fandisk with the frame search, FrameSearch.h), flat split,
+// the three forms, integration, repair. Each run prints the inverted tets before and after.
+// After the repair: zero inverted tets (armadillo: at most the few left in its thousandfold
+// compressed regions, docs/decisions.md section 17), no vertex outside the cuboid, no
+// folded boundary triangle, u, v, w in [0, 1], and every patch vertex exactly on its face.
+#include "Bijectivity.h"
+#include "BoundaryEmbedding.h"
+#include "BoundarySurface.h"
+#include "CuboidMap.h"
+#include "FrameSearch.h"
+#include "Tetrahedralize.h"
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <tuple>
+
+namespace
+{
+struct Repaired
+{
+  ht::TetMesh mesh;
+  std::vector<unsigned char> masks;
+  ht::Points parameter;
+  Eigen::Vector3d scales;
+  ht::BijectivityReport report;
+};
+
+// The core pipeline; false (with a failure recorded) when a stage fails.
+bool parameterize(const std::string& path, int targetVertices, bool search,
+  const ht::BijectivityOptions& repairOptions, Repaired& out)
+{
+  ht::TetrahedralizeOptions tetOptions;
+  tetOptions.targetVertices = targetVertices;
+  ht::TetrahedralizeResult tets;
+  ht::Status ok = ht::tetrahedralize(ht::testing::readObj(path), tetOptions, tets);
+  EXPECT_TRUE(ok.ok) << ok.message;
+  if (!ok)
+    return false;
+  const ht::SurfaceMesh boundary = ht::extractBoundary(tets.mesh).surface;
+  Eigen::Matrix3d frame = ht::principalAxesFrame(boundary);
+  if (search)
+  {
+    ht::FrameSearchReport searchReport;
+    ok = ht::searchFrame(tets.mesh, boundary, frame, frame, searchReport);
+    EXPECT_TRUE(ok.ok) << ok.message;
+    if (!ok)
+      return false;
+  }
+  const ht::PartitionResult partition = ht::partitionByDominantNormal(boundary, frame);
+  EXPECT_TRUE(partition.layout.valid) << partition.layout.failedRule;
+  if (!partition.layout.valid)
+    return false;
+  out.mesh = tets.mesh;
+  out.masks = ht::patchVertexMasks(boundary, partition.patchOfTriangle);
+  ht::Triangles triangles = boundary.triangles;
+  std::vector<int> labels = partition.patchOfTriangle;
+  ht::FlatElementReport flat;
+  ok = ht::splitFlatByConstruction(out.mesh, out.masks, triangles, labels, flat);
+  EXPECT_TRUE(ok.ok) << ok.message;
+  ht::HarmonicForms forms;
+  if (ok)
+    ok = ht::solveHarmonicForms(out.mesh, out.masks, forms);
+  EXPECT_TRUE(ok.ok) << ok.message;
+  ht::CuboidMap map;
+  if (ok)
+    ok = ht::integrateToCuboid(out.mesh, out.masks, forms, {}, map);
+  EXPECT_TRUE(ok.ok) << ok.message;
+  if (!ok)
+    return false;
+  out.parameter = map.parameter;
+  out.scales = map.scales;
+  ok = ht::repairBijectivity(out.mesh, out.masks, out.scales, out.parameter, out.report, repairOptions);
+  EXPECT_TRUE(ok.ok) << ok.message;
+  return ok.ok;
+}
+
+// At most this many tets stay inverted. Zero but for armadillo, whose harmonic map
+// compresses its extremities until tets have image edges of 1e-12 of the cuboid; the
+// few it keeps (7 of 453k at default size) sit there.
+int allowedInverted(const std::string& name)
+{
+  return name == "armadillo" ? 20 : 0;
+}
+
+class BijectivityRealMesh : public ::testing::TestWithParam<std::tuple<std::string, int>>
+{
+};
+}
+
+TEST_P(BijectivityRealMesh, RepairLeavesTheMapOneToOne)
+{
+  const auto [name, targetVertices] = GetParam();
+  const std::string path = ht::testing::sharedMesh(name + ".obj");
+  if (path.empty())
+    GTEST_SKIP() << name << ".obj not found in HT_SHARED_DATA_DIR (" << HT_SHARED_DATA_DIR << ")";
+  const bool search = name == "fandisk"; // its principal frame: decisions.md section 21
+  Repaired r;
+  ASSERT_TRUE(parameterize(path, targetVertices, search, {}, r));
+  const ht::BijectivityReport& report = r.report;
+  std::printf("%s at %s: %lld vertices, %lld tets; inverted %d -> %d, outside %d -> %d, "
+              "mean MIPS %.2f -> %.2f, repair %.2f s%s\n",
+    name.c_str(), targetVertices ? std::to_string(targetVertices).c_str() : "default size",
+    (long long)r.mesh.points.rows(), (long long)r.mesh.tets.rows(), report.invertedBefore,
+    report.invertedAfter, report.outsideBefore, report.outsideAfter, report.meanMipsBefore,
+    report.meanMipsAfter, report.seconds, search ? " (frame search)" : "");
+  EXPECT_LE(report.invertedAfter, allowedInverted(name));
+  EXPECT_EQ(report.flatAfter, 0);
+  EXPECT_EQ(report.outsideAfter, 0);
+  EXPECT_EQ(ht::countFoldedBoundaryTriangles(r.mesh, r.masks, r.parameter), 0);
+  EXPECT_TRUE(report.kept);
+  // In the closed cuboid, and each patch on its face exactly (front/left/top at the scale,
+  // back/right/bottom at 0).
+  int off = 0, outside = 0;
+  for (Eigen::Index i = 0; i < r.parameter.rows(); ++i)
+    for (int k = 0; k < 3; ++k)
+    {
+      outside += !(r.parameter(i, k) >= 0 && r.parameter(i, k) <= r.scales[k]);
+      if (r.masks[size_t(i)] & (1u << (2 * k)))
+        off += r.parameter(i, k) != r.scales[k];
+      if (r.masks[size_t(i)] & (1u << (2 * k + 1)))
+        off += r.parameter(i, k) != 0.0;
+    }
+  EXPECT_EQ(outside, 0);
+  EXPECT_EQ(off, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, BijectivityRealMesh,
+  ::testing::Combine(::testing::Values("spot", "mannequin", "bunny", "max-planck", "fandisk", "armadillo"),
+    ::testing::Values(0, 15000)),
+  [](const ::testing::TestParamInfo<BijectivityRealMesh::ParamType>& info) {
+    std::string name = std::get<0>(info.param);
+    for (char& c : name)
+      if (c == '-')
+        c = '_';
+    return name + (std::get<1>(info.param) ? "_" + std::to_string(std::get<1>(info.param)) : "_default");
+  });
+
+// Without the cluster stage max-planck keeps tets that no single move can untangle: the
+// stage is what brings it to zero (above).
+TEST(BijectivityStages, ClustersAreWhatUntanglesMaxPlanck)
+{
+  const std::string path = ht::testing::sharedMesh("max-planck.obj");
+  if (path.empty())
+    GTEST_SKIP() << "max-planck.obj not found in HT_SHARED_DATA_DIR (" << HT_SHARED_DATA_DIR << ")";
+  ht::BijectivityOptions noClusters;
+  noClusters.clusterRounds = 0;
+  Repaired r;
+  ASSERT_TRUE(parameterize(path, 0, false, noClusters, r));
+  std::printf("max-planck without the cluster stage: inverted %d -> %d\n", r.report.invertedBefore,
+    r.report.invertedAfter);
+  EXPECT_GT(r.report.invertedAfter, 0);
+}
