@@ -322,6 +322,7 @@ private:
       c.newMin = std::min(c.newMin, signedVolume(u_, t));
     }
     c.valid = c.newBad < c.oldBad || (options_.tieBreak && c.newBad == c.oldBad && c.newMin > c.oldMin);
+    report.refusedByMap += !c.valid;
   }
 
   // The 2-3 flip of the face of tet t opposite its local vertex k.

@@ -61,6 +61,7 @@ struct FlipReport
   // Candidate flips refused (counted once per candidate evaluated):
   int refusedBySource = 0; // a new tet not positive, or too small, in the source
   int refusedByMasks = 0;  // flat by construction, no interior vertex, chord or (e) face
+  int refusedByMap = 0;    // allowed in the source and by the masks, no better in parameter space
   double seconds = 0;
   int flips() const { return flips23 + flips32 + flips44 + edgeRemovals; }
 };

@@ -368,6 +368,7 @@ TEST(TetFlips, BallKeepsItsInvariants)
             << report.badAfter << ", flips 2-3 " << report.flips23 << ", 3-2 " << report.flips32
             << ", 4-4 " << report.flips44 << ", edge removals " << report.edgeRemovals
             << ", refused source " << report.refusedBySource << " masks " << report.refusedByMasks
+            << " map " << report.refusedByMap
             << ", passes " << report.passes << ", " << report.seconds << " s\n";
   EXPECT_EQ(report.badBefore, bad);
   EXPECT_GT(report.flips(), 0);
@@ -398,4 +399,164 @@ TEST(TetFlips, BallKeepsItsInvariants)
   }
   const auto chordsAfter = interiorChords(mesh, masks), chordsBefore = interiorChords(before, masks);
   EXPECT_TRUE(std::includes(chordsBefore.begin(), chordsBefore.end(), chordsAfter.begin(), chordsAfter.end()));
+}
+
+namespace
+{
+struct Dump
+{
+  ht::TetMesh source;
+  ht::Points parameter;
+  std::vector<unsigned char> masks;
+};
+
+// Reads a dump of Testing/Core/dump_cuboid.py; false when unreadable.
+bool readDump(const std::string& path, Dump& dump)
+{
+  std::ifstream in(path, std::ios::binary);
+  char magic[8];
+  std::int64_t counts[2];
+  if (!in.read(magic, 8) || std::string(magic, 8) != "HTFLIPS1" ||
+    !in.read(reinterpret_cast<char*>(counts), sizeof counts))
+    return false;
+  const Eigen::Index v = Eigen::Index(counts[0]), t = Eigen::Index(counts[1]);
+  dump.source.points.resize(v, 3);
+  dump.source.tets.resize(t, 4);
+  dump.masks.resize(size_t(v));
+  dump.parameter.resize(v, 3);
+  in.read(reinterpret_cast<char*>(dump.source.points.data()), std::streamsize(v * 3 * sizeof(double)));
+  in.read(reinterpret_cast<char*>(dump.source.tets.data()), std::streamsize(t * 4 * sizeof(int)));
+  in.read(reinterpret_cast<char*>(dump.masks.data()), std::streamsize(v));
+  in.read(reinterpret_cast<char*>(dump.parameter.data()), std::streamsize(v * 3 * sizeof(double)));
+  return bool(in);
+}
+
+// One line per non-positive tet: the masks of its vertices (hex), how many are inside
+// the solid, and the edges lying on a cuboid edge line (vertices sharing bits of two axes).
+void describeBadTets(const Dump& dump, std::ostream& out)
+{
+  for (Eigen::Index t = 0; t < dump.source.tets.rows(); ++t)
+  {
+    const int* tet = &dump.source.tets(t, 0);
+    if (ht::orientation3d(&dump.parameter(tet[0], 0), &dump.parameter(tet[1], 0),
+          &dump.parameter(tet[2], 0), &dump.parameter(tet[3], 0)) > 0)
+      continue;
+    int inside = 0, edgeLines = 0, facePlanes = 0;
+    out << "    tet " << t << " masks";
+    for (int k = 0; k < 4; ++k)
+    {
+      out << ' ' << std::hex << int(dump.masks[size_t(tet[k])]) << std::dec;
+      inside += dump.masks[size_t(tet[k])] == 0;
+    }
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+      {
+        const unsigned common = dump.masks[size_t(tet[i])] & dump.masks[size_t(tet[j])];
+        const unsigned axes = ht::axesOfMask(common);
+        edgeLines += (axes & (axes - 1)) != 0;
+      }
+    for (int skip = 0; skip < 4; ++skip)
+    {
+      unsigned common = 0xff;
+      for (int k = 0; k < 4; ++k)
+        if (k != skip)
+          common &= dump.masks[size_t(tet[k])];
+      facePlanes += common != 0;
+    }
+    out << ", inside " << inside << ", on edge lines " << edgeLines << " edges, in face planes "
+        << facePlanes << " faces\n";
+  }
+}
+}
+
+namespace
+{
+// Up to three rounds of flips (when withFlips) then the local untangling (boundary
+// sliding in its faces, inside the cuboid); returns the non-positive tets left.
+int untangleInRounds(Dump dump, bool withFlips, const ht::FlipOptions& flipOptions, bool verbose)
+{
+  const Eigen::Vector3d scales = dump.parameter.colwise().maxCoeff().transpose();
+  const double volume = totalVolume(dump.source);
+  const auto boundary = orientedBoundary(dump.source);
+  const std::vector<unsigned char> movable = ht::freeAxesOfPatchMasks(dump.masks);
+  int current = ht::countNonPositiveTets(dump.source.tets, dump.parameter);
+  for (int round = 0; round < 3 && current > 0; ++round)
+  {
+    ht::FlipReport flips;
+    if (withFlips)
+    {
+      EXPECT_TRUE(ht::flipToUntangle(dump.source, dump.parameter, dump.masks, flips, flipOptions).ok);
+      std::cout << "  round " << round << " flips: bad " << flips.badBefore << " -> " << flips.badAfter
+                << " (2-3 " << flips.flips23 << ", 3-2 " << flips.flips32 << ", 4-4 " << flips.flips44
+                << ", edge removals " << flips.edgeRemovals << "; refused source "
+                << flips.refusedBySource << ", masks " << flips.refusedByMasks << ", map "
+                << flips.refusedByMap << "; tets "
+                << flips.tetsBefore << " -> " << flips.tetsAfter << ", " << flips.seconds << " s)\n";
+      EXPECT_LE(flips.badAfter, flips.badBefore);
+      if (verbose && flips.badAfter > 0)
+        describeBadTets(dump, std::cout);
+    }
+    ht::LocalUntangleOptions options;
+    options.box = scales;
+    ht::LocalUntangleReport local;
+    EXPECT_TRUE(ht::untangleLocally(dump.source, movable, dump.parameter, local, options).ok);
+    std::cout << "  round " << round << " local untangling: bad " << local.badBefore << " -> "
+              << local.badAfter << " (" << local.moves << " moves, " << local.seconds << " s)\n";
+    if (verbose && local.badAfter > 0)
+      describeBadTets(dump, std::cout);
+    EXPECT_LE(local.badAfter, local.badBefore);
+    const int next = ht::countNonPositiveTets(dump.source.tets, dump.parameter);
+    if (next >= current && flips.flips() == 0)
+      break;
+    current = next;
+  }
+  EXPECT_EQ(nonPositiveInSource(dump.source), 0);
+  EXPECT_NEAR(totalVolume(dump.source), volume, 1e-12 * volume);
+  EXPECT_EQ(orientedBoundary(dump.source), boundary);
+  return ht::countNonPositiveTets(dump.source.tets, dump.parameter);
+}
+}
+
+// The inverted tets the bijectivity repair leaves on real meshes. Needs dumps of
+// volume.vtu files (harmonic-transfer parameterize, then Testing/Core/dump_cuboid.py)
+// listed in HT_FLIPS_DUMPS (separated by ':'); skipped otherwise. Three runs from the
+// same map: the local untangling alone (the control: it goes on from where the repair
+// stopped), flips and untangling in rounds, the same without the tie-break.
+TEST(TetFlipsResidues, OnCuboidDumps)
+{
+  const char* list = std::getenv("HT_FLIPS_DUMPS");
+  if (!list || !*list)
+    GTEST_SKIP() << "HT_FLIPS_DUMPS not set (':'-separated dumps of volume.vtu files, see "
+                    "Testing/Core/dump_cuboid.py)";
+  std::string paths = list;
+  for (size_t begin = 0; begin < paths.size();)
+  {
+    size_t end = paths.find(':', begin);
+    if (end == std::string::npos)
+      end = paths.size();
+    const std::string path = paths.substr(begin, end - begin);
+    begin = end + 1;
+    Dump dump;
+    ASSERT_TRUE(readDump(path, dump)) << "cannot read " << path;
+    ASSERT_EQ(nonPositiveInSource(dump.source), 0) << path;
+    const int bad = ht::countNonPositiveTets(dump.source.tets, dump.parameter);
+    std::cout << path << ": " << dump.source.tets.rows() << " tets, " << bad << " not positive\n";
+    describeBadTets(dump, std::cout);
+    ht::FlipReport alone;
+    ht::TetMesh flipped = dump.source;
+    ASSERT_TRUE(ht::flipToUntangle(flipped, dump.parameter, dump.masks, alone).ok);
+    std::cout << " flips alone: " << alone.badBefore << " -> " << alone.badAfter << " (refused source "
+              << alone.refusedBySource << ", masks " << alone.refusedByMasks << ", map "
+              << alone.refusedByMap << ", " << alone.seconds << " s)\n";
+    std::cout << " local untangling alone:\n";
+    const int control = untangleInRounds(dump, false, {}, false);
+    std::cout << " flips, then local untangling:\n";
+    const int withFlips = untangleInRounds(dump, true, {}, true);
+    ht::FlipOptions noTieBreak;
+    noTieBreak.tieBreak = false;
+    std::cout << " the same without the tie-break:\n";
+    const int strict = untangleInRounds(dump, true, noTieBreak, false);
+    std::cout << " " << path << ": " << bad << " not positive -> untangling alone " << control
+              << ", with flips " << withFlips << ", without the tie-break " << strict << "\n";
+  }
 }
