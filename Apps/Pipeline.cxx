@@ -215,6 +215,8 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("folded_boundary_after_repair", (long long)field(f, "FoldedBoundaryAfterRepair"));
   json.value("borders_repaired", (long long)field(f, "BordersRepaired"));
   json.value("repair_iterations", (long long)field(f, "RepairIterations"));
+  json.value("repair_flips", (long long)field(f, "RepairFlips"));
+  json.value("repair_clusters_solved", (long long)field(f, "RepairClustersSolved"));
   json.value("flat_tetrahedra", (long long)field(f, "FlatTetrahedra"));
   json.value("flat_by_construction", (long long)field(f, "FlatByConstruction"));
   json.value("flat_elements_before_split", (long long)field(f, "FlatElementsBefore"));

@@ -452,7 +452,8 @@ bool runMap(const ht::TetMesh& mesh, const std::vector<unsigned char>& masks, do
   if (ok)
   {
     run.repaired = run.map.parameter;
-    ok = ht::repairBijectivity(mesh, masks, run.map.scales, run.repaired, run.repair);
+    ht::TetMesh repairedMesh = mesh; // the repair may flip tets
+    ok = ht::repairBijectivity(repairedMesh, masks, run.map.scales, run.repaired, run.repair);
   }
   if (!ok)
     std::cerr << "map at tolerance " << tolerance << ": " << ok.message << "\n";

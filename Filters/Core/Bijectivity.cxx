@@ -2,6 +2,7 @@
 
 #include "CotangentStiffness.h"
 #include "HarmonicSolve.h"
+#include "TetFlips.h"
 #include "TetGeometry.h"
 
 #include <chrono>
@@ -30,7 +31,7 @@ int countOutsideCuboid(const Points& parameter, const Eigen::Vector3d& scales)
   return outside;
 }
 
-Status repairBijectivity(const TetMesh& mesh, const std::vector<unsigned char>& masks,
+Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   const Eigen::Vector3d& scales, Points& parameter, BijectivityReport& report,
   const BijectivityOptions& options, const ProgressCallback& progress)
 {
@@ -146,6 +147,47 @@ Status repairBijectivity(const TetMesh& mesh, const std::vector<unsigned char>& 
     if (report.local.badAfter >= before)
       break;
   }
+  // What no position fixes (an order around a cuboid edge line that two fans see
+  // oppositely): the mesh is flipped where that helps in both spaces, then the moves again.
+  const Tets originalTets = mesh.tets;
+  for (int round = 0; round < options.flipRounds && report.local.badAfter > 0; ++round)
+  {
+    FlipReport flips;
+    ok = flipToUntangle(mesh, x, masks, flips, options.flips);
+    if (!ok)
+      return ok;
+    report.flips += flips.flips();
+    report.flipSeconds += flips.seconds;
+    if (flips.flips() == 0)
+      break;
+    report.local.badAfter = flips.badAfter;
+    if (!reportProgress(progress, 0.6 + 0.05 * round, "bijectivity: flips"))
+    {
+      mesh.tets = originalTets;
+      return Status::failure("cancelled");
+    }
+    LocalUntangleReport again;
+    ok = untangleLocally(mesh, movable, x, again, local, stage(0.6, 0.7));
+    if (!ok)
+    {
+      mesh.tets = originalTets;
+      return ok;
+    }
+    report.local.badAfter = again.badAfter;
+    if (again.badAfter > 0)
+    {
+      ClusterUntangleOptions clusterOptions = options.cluster;
+      clusterOptions.box = scales;
+      ClusterUntangleReport clusters;
+      ok = untangleClusters(mesh, movable, x, clusters, clusterOptions);
+      if (!ok)
+      {
+        mesh.tets = originalTets;
+        return ok;
+      }
+      report.local.badAfter = clusters.badAfter;
+    }
+  }
   report.localSeconds = report.local.seconds;
   if (report.local.badAfter > report.local.unmovable && options.globalFallback)
   {
@@ -171,6 +213,9 @@ Status repairBijectivity(const TetMesh& mesh, const std::vector<unsigned char>& 
     report.invertedBefore + report.outsideBefore;
   if (report.kept)
     parameter = x;
+  else
+    mesh.tets = originalTets; // the input's map on the input's mesh
+  report.tetsChanged = report.kept && report.flips > 0;
   record(report.kept ? repaired : measureMapQuality(mesh, parameter, &masks), parameter,
     report.invertedAfter, report.flatAfter, report.meanMipsAfter, report.maxMipsAfter,
     report.minJacobianAfter, report.outsideAfter);

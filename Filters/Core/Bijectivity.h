@@ -11,6 +11,7 @@
 #include "BoundaryEmbedding.h"
 #include "LocalUntangle.h"
 #include "MapQuality.h"
+#include "TetFlips.h"
 #include "Untangle.h"
 
 namespace ht
@@ -25,6 +26,10 @@ struct BijectivityOptions
   int localRounds = 3; // local untanglings in a row, while each leaves fewer tangled tets
   ClusterUntangleOptions cluster; // then clusters of tangled tets moved together
   int clusterRounds = 2;
+  // Then topological flips of the mesh valid in both spaces (TetFlips.h), each round
+  // followed by the moves again; 0 keeps the mesh as it is.
+  FlipOptions flips;
+  int flipRounds = 2;
   // The elliptic untangling (Untangle.h) where the local one stays stuck. Off: from the
   // local result on bunny it ran 40 outer iterations (52 s) and ended with more tangled
   // tets than it started with (510 vs 263), so its best was the input.
@@ -41,6 +46,9 @@ struct BijectivityReport
   double localSeconds = 0;
   double clusterSeconds = 0;
   int clustersSolved = 0;
+  int flips = 0;              // flips applied (TetFlips.h)
+  double flipSeconds = 0;
+  bool tetsChanged = false;   // the repaired map lives on flipped tets: mesh.tets changed
   int invertedBefore = 0, invertedAfter = 0; // exact predicate; flat-by-construction excluded
   int flatBefore = 0, flatAfter = 0;
   int outsideBefore = 0, outsideAfter = 0;   // vertices outside the closed cuboid
@@ -59,7 +67,10 @@ int countOutsideCuboid(const Points& parameter, const Eigen::Vector3d& scales);
 // positions replace parameter only when they have fewer inverted tets plus vertices
 // outside the cuboid than the input (report.kept); otherwise parameter is unchanged. Fails on malformed input, a layout
 // the boundary stage cannot work with, or cancellation.
-Status repairBijectivity(const TetMesh& mesh, const std::vector<unsigned char>& masks,
+// mesh.tets may change: where no position untangles a tet the mesh is flipped (same
+// vertices, same boundary; report.tetsChanged), and the repaired map is piecewise linear
+// on the new tets. A repair that is not kept leaves mesh as it was.
+Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   const Eigen::Vector3d& scales, Points& parameter, BijectivityReport& report,
   const BijectivityOptions& options = {}, const ProgressCallback& progress = {});
 }

@@ -1,5 +1,7 @@
 #include "vtkHTCoreAdapter.h"
 
+#include "TetGeometry.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -172,6 +174,15 @@ void addPointArray(vtkPointSet* data, const char* name, const ht::Points& values
 void addCellArray(vtkPointSet* data, const char* name, const ht::Points& values)
 {
   data->GetCellData()->AddArray(vectorArray(name, values));
+}
+
+void addFormGradients(vtkPointSet* data, const ht::TetMesh& mesh, const Eigen::VectorXd& u,
+  const Eigen::VectorXd& v, const Eigen::VectorXd& w)
+{
+  const ht::TetGeometry geometry = ht::computeTetGeometry(mesh);
+  addCellArray(data, "FormU", ht::tetGradients(mesh, geometry, u));
+  addCellArray(data, "FormV", ht::tetGradients(mesh, geometry, v));
+  addCellArray(data, "FormW", ht::tetGradients(mesh, geometry, w));
 }
 
 void setField(vtkFieldData* fields, const char* name, double value)

@@ -37,6 +37,9 @@ std::vector<double> pointValues(vtkPointSet* data, const char* name);
 void addPointArray(vtkPointSet* data, const char* name, const double* values, vtkIdType count);
 void addPointArray(vtkPointSet* data, const char* name, const ht::Points& values);
 void addCellArray(vtkPointSet* data, const char* name, const ht::Points& values);
+// The cell arrays FormU, FormV, FormW: the gradients of the potentials u, v, w on each tet.
+void addFormGradients(vtkPointSet* data, const ht::TetMesh& mesh, const Eigen::VectorXd& u,
+  const Eigen::VectorXd& v, const Eigen::VectorXd& w);
 
 void setField(vtkFieldData* fields, const char* name, double value);
 void setField(vtkFieldData* fields, const char* name, const std::string& value);

@@ -2,6 +2,7 @@
 
 #include "CuboidMap.h"
 #include "Bijectivity.h"
+#include "TetGeometry.h"
 #include "vtkHTCoreAdapter.h"
 #include "vtkHTParallel.h"
 
@@ -108,6 +109,16 @@ int vtkHTCuboidMap::RequestData(
     return 0;
   }
   output->ShallowCopy(input);
+  if (repair.tetsChanged)
+  {
+    // The repair flipped tets (same vertices and boundary): the output takes the new
+    // cells, and the per-tet gradients of the forms are those of the new tets.
+    vtkNew<vtkUnstructuredGrid> flipped;
+    vtkHTCoreAdapter::fromTetMesh(mesh.points, mesh.tets, flipped);
+    output->SetCells(VTK_TETRA, flipped->GetCells());
+    output->GetCellData()->Initialize();
+    vtkHTCoreAdapter::addFormGradients(output, mesh, forms.u, forms.v, forms.w);
+  }
   const vtkIdType n = output->GetNumberOfPoints();
   vtkHTCoreAdapter::addPointArray(output, "u", map.u.data(), n);
   vtkHTCoreAdapter::addPointArray(output, "v", map.v.data(), n);
@@ -169,6 +180,8 @@ int vtkHTCuboidMap::RequestData(
   vtkHTCoreAdapter::setField(fields, "FoldedBoundaryAfterRepair",
     double(repair.kept ? repair.boundary.foldedAfter : repair.boundary.foldedBefore));
   vtkHTCoreAdapter::setField(fields, "RepairKept", double(repair.kept));
+  vtkHTCoreAdapter::setField(fields, "RepairFlips", double(repair.tetsChanged ? repair.flips : 0));
+  vtkHTCoreAdapter::setField(fields, "RepairClustersSolved", double(repair.clustersSolved));
   vtkHTCoreAdapter::setField(fields, "BordersRepaired", double(repair.boundary.bordersRepaired));
   vtkHTCoreAdapter::setField(fields, "Bijective", double(map.quality.inverted == 0 &&
                                        map.quality.flatImage == map.quality.flatByConstruction &&

@@ -57,10 +57,7 @@ int vtkHTHarmonicForms::RequestData(
   vtkHTCoreAdapter::addPointArray(output, "HarmonicW", forms.w.data(), n);
   vtkHTCoreAdapter::addPointArray(output, "ClosedFormH", forms.h.data(), n);
   vtkHTCoreAdapter::addPointArray(output, "ExactCorrection", forms.f2.data(), n);
-  const ht::TetGeometry geometry = ht::computeTetGeometry(mesh);
-  vtkHTCoreAdapter::addCellArray(output, "FormU", ht::tetGradients(mesh, geometry, forms.u));
-  vtkHTCoreAdapter::addCellArray(output, "FormV", ht::tetGradients(mesh, geometry, forms.v));
-  vtkHTCoreAdapter::addCellArray(output, "FormW", ht::tetGradients(mesh, geometry, forms.w));
+  vtkHTCoreAdapter::addFormGradients(output, mesh, forms.u, forms.v, forms.w);
 
   vtkFieldData* fields = output->GetFieldData();
   vtkHTCoreAdapter::setField(fields, "NegativeWeights", double(forms.weights.negative));

@@ -151,7 +151,7 @@ TEST(Bijectivity, PullsVerticesBackIntoTheCuboid)
   // A map that leaves the cuboid without inverting a tet: the boundary pushed outward
   // along a free coordinate (as the failed maximum principle does), and a border
   // overshooting its corner.
-  const ht::TetMesh mesh = ht::testing::unitCubeTets(4);
+  ht::TetMesh mesh = ht::testing::unitCubeTets(4);
   const auto masks = cubeFaceMasks(mesh);
   const Eigen::Vector3d scales(1, 1, 1);
   ht::Points parameter = mesh.points;

@@ -87,14 +87,15 @@ int allowedInverted(const std::string& name)
   return name == "armadillo" ? 20 : 0;
 }
 
-class BijectivityRealMesh : public ::testing::TestWithParam<std::tuple<std::string, int>>
+class BijectivityRealMesh : public ::testing::TestWithParam<std::tuple<const char*, int>>
 {
 };
 }
 
 TEST_P(BijectivityRealMesh, RepairLeavesTheMapOneToOne)
 {
-  const auto [name, targetVertices] = GetParam();
+  const std::string name = std::get<0>(GetParam());
+  const int targetVertices = std::get<1>(GetParam());
   const std::string path = ht::testing::sharedMesh(name + ".obj");
   if (path.empty())
     GTEST_SKIP() << name << ".obj not found in HT_SHARED_DATA_DIR (" << HT_SHARED_DATA_DIR << ")";
@@ -130,8 +131,12 @@ TEST_P(BijectivityRealMesh, RepairLeavesTheMapOneToOne)
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, BijectivityRealMesh,
-  ::testing::Combine(::testing::Values("spot", "mannequin", "bunny", "max-planck", "fandisk", "armadillo"),
-    ::testing::Values(0, 15000)),
+  // Coarse: 15,000 target vertices; mannequin's and armadillo's surfaces alone have more
+  // (24,103 and 95,203 vertices with the surface kept), so their coarse run is the default.
+  ::testing::Values(std::make_tuple("spot", 0), std::make_tuple("spot", 15000),
+    std::make_tuple("mannequin", 0), std::make_tuple("bunny", 0), std::make_tuple("bunny", 15000),
+    std::make_tuple("max-planck", 0), std::make_tuple("max-planck", 15000),
+    std::make_tuple("fandisk", 0), std::make_tuple("fandisk", 15000), std::make_tuple("armadillo", 0)),
   [](const ::testing::TestParamInfo<BijectivityRealMesh::ParamType>& info) {
     std::string name = std::get<0>(info.param);
     for (char& c : name)
@@ -140,8 +145,8 @@ INSTANTIATE_TEST_SUITE_P(SharedData, BijectivityRealMesh,
     return name + (std::get<1>(info.param) ? "_" + std::to_string(std::get<1>(info.param)) : "_default");
   });
 
-// Without the cluster stage max-planck keeps tets that no single move can untangle: the
-// stage is what brings it to zero (above).
+// Without the cluster stage (and the flips after it) max-planck keeps tets that no single
+// move can untangle: the stage is what brings it to zero (above).
 TEST(BijectivityStages, ClustersAreWhatUntanglesMaxPlanck)
 {
   const std::string path = ht::testing::sharedMesh("max-planck.obj");
@@ -149,6 +154,7 @@ TEST(BijectivityStages, ClustersAreWhatUntanglesMaxPlanck)
     GTEST_SKIP() << "max-planck.obj not found in HT_SHARED_DATA_DIR (" << HT_SHARED_DATA_DIR << ")";
   ht::BijectivityOptions noClusters;
   noClusters.clusterRounds = 0;
+  noClusters.flipRounds = 0;
   Repaired r;
   ASSERT_TRUE(parameterize(path, 0, false, noClusters, r));
   std::printf("max-planck without the cluster stage: inverted %d -> %d\n", r.report.invertedBefore,
