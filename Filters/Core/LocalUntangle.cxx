@@ -17,6 +17,37 @@ namespace ht
 {
 namespace
 {
+// Tets around each vertex, in compressed rows.
+struct VertexTets
+{
+  std::vector<int> first, incident;
+  VertexTets(const TetMesh& mesh)
+  {
+    const Eigen::Index n = mesh.points.rows(), nt = mesh.tets.rows();
+    first.assign(static_cast<size_t>(n) + 1, 0);
+    for (Eigen::Index t = 0; t < nt; ++t)
+      for (int k = 0; k < 4; ++k)
+        ++first[size_t(mesh.tets(t, k)) + 1];
+    for (Eigen::Index i = 0; i < n; ++i)
+      first[size_t(i) + 1] += first[size_t(i)];
+    incident.resize(size_t(first.back()));
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (Eigen::Index t = 0; t < nt; ++t)
+      for (int k = 0; k < 4; ++k)
+        incident[size_t(fill[size_t(mesh.tets(t, k))]++)] = int(t);
+  }
+};
+
+double sourceVolume(const TetMesh& mesh, int t)
+{
+  const auto& tet = mesh.tets.row(t);
+  const Eigen::Vector3d p0 = mesh.points.row(tet[0]).transpose();
+  return std::max(std::abs((mesh.points.row(tet[1]).transpose() - p0)
+                             .dot((mesh.points.row(tet[2]).transpose() - p0)
+                                    .cross(mesh.points.row(tet[3]).transpose() - p0))) / 6.0,
+    1e-300);
+}
+
 // The affine det J of one tet around the moving vertex: d(delta) = b + a . delta.
 struct Affine
 {
@@ -251,30 +282,12 @@ Status untangleLocally(const TetMesh& source, const std::vector<unsigned char>& 
       if (source.tets(t, k) < 0 || source.tets(t, k) >= n)
         return Status::failure("tet " + std::to_string(t) + " has a vertex index out of range");
 
-  std::vector<int> first(static_cast<size_t>(n) + 1, 0);
-  for (Eigen::Index t = 0; t < nt; ++t)
-    for (int k = 0; k < 4; ++k)
-      ++first[size_t(source.tets(t, k)) + 1];
-  for (Eigen::Index i = 0; i < n; ++i)
-    first[size_t(i) + 1] += first[size_t(i)];
-  std::vector<int> incident(size_t(first.back()));
-  {
-    std::vector<int> fill(first.begin(), first.end() - 1);
-    for (Eigen::Index t = 0; t < nt; ++t)
-      for (int k = 0; k < 4; ++k)
-        incident[size_t(fill[size_t(source.tets(t, k))]++)] = int(t);
-  }
+  const VertexTets star(source);
+  const std::vector<int>& first = star.first;
+  const std::vector<int>& incident = star.incident;
   std::vector<double> volumes(static_cast<size_t>(nt));
   for (Eigen::Index t = 0; t < nt; ++t)
-  {
-    const auto& tet = source.tets.row(t);
-    const Eigen::Vector3d p0 = source.points.row(tet[0]).transpose();
-    volumes[size_t(t)] = std::max(std::abs((source.points.row(tet[1]).transpose() - p0)
-                                             .dot((source.points.row(tet[2]).transpose() - p0)
-                                                    .cross(source.points.row(tet[3]).transpose() - p0))) /
-                                    6.0,
-      1e-300);
-  }
+    volumes[size_t(t)] = sourceVolume(source, int(t));
 
   Points x = parameter;
   StarOptimizer optimizer(source, x, first, incident, volumes, options.box, movable);
@@ -405,40 +418,6 @@ Status untangleLocally(const TetMesh& source, const std::vector<unsigned char>& 
 
 namespace ht
 {
-namespace
-{
-// Tets around each vertex, in compressed rows.
-struct VertexTets
-{
-  std::vector<int> first, incident;
-  VertexTets(const TetMesh& mesh)
-  {
-    const Eigen::Index n = mesh.points.rows(), nt = mesh.tets.rows();
-    first.assign(static_cast<size_t>(n) + 1, 0);
-    for (Eigen::Index t = 0; t < nt; ++t)
-      for (int k = 0; k < 4; ++k)
-        ++first[size_t(mesh.tets(t, k)) + 1];
-    for (Eigen::Index i = 0; i < n; ++i)
-      first[size_t(i) + 1] += first[size_t(i)];
-    incident.resize(size_t(first.back()));
-    std::vector<int> fill(first.begin(), first.end() - 1);
-    for (Eigen::Index t = 0; t < nt; ++t)
-      for (int k = 0; k < 4; ++k)
-        incident[size_t(fill[size_t(mesh.tets(t, k))]++)] = int(t);
-  }
-};
-
-double sourceVolume(const TetMesh& mesh, int t)
-{
-  const auto& tet = mesh.tets.row(t);
-  const Eigen::Vector3d p0 = mesh.points.row(tet[0]).transpose();
-  return std::max(std::abs((mesh.points.row(tet[1]).transpose() - p0)
-                             .dot((mesh.points.row(tet[2]).transpose() - p0)
-                                    .cross(mesh.points.row(tet[3]).transpose() - p0))) / 6.0,
-    1e-300);
-}
-}
-
 Status untangleClusters(const TetMesh& source, const std::vector<unsigned char>& freeAxes,
   Points& parameter, ClusterUntangleReport& report, const ClusterUntangleOptions& options)
 {

@@ -20,18 +20,7 @@ unsigned char bit(int patch)
   return (unsigned char)(1u << patch);
 }
 
-double totalVolume(const ht::TetMesh& mesh)
-{
-  double sum = 0;
-  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
-  {
-    Eigen::Matrix3d e;
-    for (int k = 0; k < 3; ++k)
-      e.col(k) = (mesh.points.row(mesh.tets(t, k + 1)) - mesh.points.row(mesh.tets(t, 0))).transpose();
-    sum += e.determinant() / 6.0;
-  }
-  return sum;
-}
+using ht::testing::totalVolume;
 
 int nonPositiveTets(const ht::TetMesh& mesh)
 {

@@ -12,13 +12,7 @@ namespace
 {
 using ht::testing::cubeFaceMasks;
 
-Eigen::Index vertexAt(const ht::TetMesh& mesh, double x, double y, double z)
-{
-  for (Eigen::Index i = 0; i < mesh.points.rows(); ++i)
-    if ((mesh.points.row(i) - Eigen::RowVector3d(x, y, z)).norm() < 1e-12)
-      return i;
-  return -1;
-}
+using ht::testing::vertexAt;
 
 int nonPositive(const ht::TetMesh& mesh, const ht::Points& x)
 {

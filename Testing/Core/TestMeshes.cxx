@@ -2,6 +2,8 @@
 
 #include "ObjText.h"
 
+#include <Eigen/Dense>
+
 #include <array>
 #include <fstream>
 #include <map>
@@ -183,5 +185,26 @@ std::vector<unsigned char> cubeFaceMasks(const TetMesh& mesh)
         masks[size_t(i)] |= 1u << (2 * d + 1);
     }
   return masks;
+}
+
+Eigen::Index vertexAt(const TetMesh& mesh, double x, double y, double z)
+{
+  for (Eigen::Index i = 0; i < mesh.points.rows(); ++i)
+    if ((mesh.points.row(i) - Eigen::RowVector3d(x, y, z)).norm() < 1e-12)
+      return i;
+  return -1;
+}
+
+double totalVolume(const TetMesh& mesh)
+{
+  double sum = 0;
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+  {
+    Eigen::Matrix3d e;
+    for (int k = 0; k < 3; ++k)
+      e.col(k) = (mesh.points.row(mesh.tets(t, k + 1)) - mesh.points.row(mesh.tets(t, 0))).transpose();
+    sum += e.determinant() / 6.0;
+  }
+  return sum;
 }
 }

@@ -25,6 +25,12 @@ SurfaceMesh boxSurface(double sx, double sy, double sz, int n);
 // "a/b/c" indices take a). Returns an empty mesh when the file cannot be read.
 SurfaceMesh readObj(const std::string& path);
 
+// Index of the vertex at (x, y, z) (within 1e-12), or -1.
+Eigen::Index vertexAt(const TetMesh& mesh, double x, double y, double z);
+
+// Sum of the signed volumes of the tets.
+double totalVolume(const TetMesh& mesh);
+
 // Path of a mesh in the shared data folder, or "" when the folder is absent.
 std::string sharedMesh(const std::string& file);
 }

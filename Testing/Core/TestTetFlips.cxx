@@ -47,18 +47,7 @@ ht::Points pointsOf(const std::vector<Eigen::RowVector3d>& list)
   return points;
 }
 
-double totalVolume(const ht::TetMesh& mesh)
-{
-  double sum = 0;
-  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
-  {
-    Eigen::Matrix3d e;
-    for (int k = 0; k < 3; ++k)
-      e.col(k) = (mesh.points.row(mesh.tets(t, k + 1)) - mesh.points.row(mesh.tets(t, 0))).transpose();
-    sum += e.determinant() / 6.0;
-  }
-  return sum;
-}
+using ht::testing::totalVolume;
 
 // Faces with the number of tets using them (sorted vertex triples).
 std::map<std::array<int, 3>, int> faceUse(const ht::Tets& tets)
