@@ -4,7 +4,7 @@
 # `harmonic-transfer parameterize`, at default size and at 15k / 40k / 90k target
 # vertices; fandisk also with --frame search. Prints a markdown table (BENCHMARKS.md,
 # "Bijectivity repair").
-#   bash bench/bijectivity.sh [OUTDIR]
+#   bash bench/bijectivity.sh [OUTDIR [--table]]   (--table: only the table, from OUTDIR)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cli="$root/build/bin/harmonic-transfer"
@@ -19,22 +19,36 @@ runs=(
   "spot 40000" "bunny 40000" "max-planck 40000" "mannequin 40000" "fandisk 40000 search"
   "spot 90000" "bunny 90000" "mannequin 90000" "max-planck 90000"
 )
-echo "| mesh | target | frame | vertices | tets | inverted before | after | outside before | after | folded boundary before | after | flips | repair s |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+table() { # one row per run from its report.json
+  /usr/bin/python3 - "$out" "${runs[@]}" <<'PY'
+import json, os, sys
+out, runs = sys.argv[1], sys.argv[2:]
+print("| mesh | target | frame | vertices | tets | inverted before | after | outside before | after"
+      " | folded boundary before | after | mean MIPS before | after | max MIPS before | after | flips | repair s |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+for run in runs:
+    mesh, size, *frame = run.split()
+    name = f"{mesh}-{size}" + (f"-{frame[0]}" if frame else "")
+    path = os.path.join(out, name, "report.json")
+    if not os.path.exists(path):
+        print(f"| {mesh} | {size} | {frame[0] if frame else 'principal'} | failed |")
+        continue
+    r = json.load(open(path))
+    print("| %s | %s | %s | %d | %d | %d | %d | %d | %d | %d | %d | %.3g | %.3g | %.3g | %.3g | %s | %.2f |" % (
+        mesh, size, frame[0] if frame else "principal", r["vertices"], r["tetrahedra"],
+        r["inverted_before_repair"], r["inverted_tetrahedra"], r["outside_cuboid_before_repair"],
+        r["outside_cuboid"], r["folded_boundary_before_repair"], r["folded_boundary_after_repair"],
+        r["mips_mean_before_repair"], r["mips_mean"], r["mips_max_before_repair"], r["mips_max"],
+        r.get("repair_flips", "-"), r["timings_s"].get("repair", 0)))
+PY
+}
+if [ "${2:-}" = "--table" ]; then table; exit 0; fi
 for run in "${runs[@]}"; do
   read -r mesh size frame <<< "$run"
   dir="$out/$mesh-$size${frame:+-$frame}"
   args=(--input "$data/$mesh.obj" --output "$dir")
   [ "$size" != default ] && args+=(--target-vertices "$size")
   [ -n "${frame:-}" ] && args+=(--frame "$frame")
-  "$cli" parameterize "${args[@]}" > /dev/null 2> "$dir.log" || { echo "| $mesh | $size | ${frame:-principal} | failed: $(tail -1 "$dir.log") |"; continue; }
-  /usr/bin/python3 - "$dir/report.json" "$mesh" "$size" "${frame:-principal}" <<'PY'
-import json, sys
-r = json.load(open(sys.argv[1]))
-print("| %s | %s | %s | %d | %d | %d | %d | %d | %d | %d | %d | %s | %.2f |" % (
-    sys.argv[2], sys.argv[3], sys.argv[4], r["vertices"], r["tetrahedra"],
-    r["inverted_before_repair"], r["inverted_tetrahedra"], r["outside_cuboid_before_repair"],
-    r["outside_cuboid"], r["folded_boundary_before_repair"], r["folded_boundary_after_repair"],
-    r.get("repair_flips", "-"), r["timings_s"].get("repair", 0)))
-PY
+  "$cli" parameterize "${args[@]}" > /dev/null 2> "$dir.log" || echo "bench: $run failed: $(tail -1 "$dir.log")" >&2
 done
+table
