@@ -40,7 +40,7 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$reports/ubsan
 export HT_FUZZ_SECONDS="${HT_FUZZ_SECONDS:-60}"
 cd "$build"
 status=0
-skip='^slow[.]|armadillo|mannequin|fandisk|max.planck|spot|^Transfer[.]RealMesh'
+skip='^slow[.]|armadillo|mannequin|[Ff]andisk|[Mm]ax.?[Pp]lanck|spot|^Transfer[.]RealMesh'
 ctest --output-on-failure -j 2 --timeout 900 -E "$skip" || status=$?
 echo "test-sanitizers: tests ran in $(($(date +%s) - built)) s"
 if [ -n "$(ls -A "$reports")" ]; then
