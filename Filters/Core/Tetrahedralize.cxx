@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <future>
 #include <memory>
+#include <limits>
 #include <sstream>
 #include <csetjmp>
 #include <csignal>
@@ -223,6 +224,28 @@ Status tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& o
     return Status::failure("the surface is empty or has fewer than 4 triangles");
   if (!surface.points.allFinite())
     return Status::failure("the surface has NaN or infinite coordinates");
+  {
+    // TetGen merges points closer than 1e-8 of the bounding box (its -T tolerance) and
+    // crashes on what the merge leaves (fuzzing: a tetrahedron with one vertex at 1e13).
+    // Edges must stay well above that tolerance.
+    const double size = (surface.points.colwise().maxCoeff() - surface.points.colwise().minCoeff()).maxCoeff();
+    double shortest = std::numeric_limits<double>::infinity();
+    for (Eigen::Index f = 0; f < surface.triangles.rows(); ++f)
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = surface.triangles(f, k), b = surface.triangles(f, (k + 1) % 3);
+        if (a < 0 || b < 0 || a >= surface.points.rows() || b >= surface.points.rows())
+          return Status::failure("triangle " + std::to_string(f) + " has a vertex index out of range");
+        shortest = std::min(shortest, (surface.points.row(a) - surface.points.row(b)).norm());
+      }
+    if (!(shortest > 1e-7 * size))
+    {
+      std::ostringstream text;
+      text << "the surface's shortest edge (" << shortest << ") is below 1e-7 of its size ("
+           << size << "): TetGen cannot resolve coordinates spanning that many orders of magnitude";
+      return Status::failure(text.str());
+    }
+  }
   result = TetrahedralizeResult();
   result.surfaceVolume = enclosedVolume(surface);
   if (!(std::abs(result.surfaceVolume) > 0))
