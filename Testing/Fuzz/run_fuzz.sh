@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
-# Runs the libFuzzer target on the seed corpus for a bounded time, one job:
-#   run_fuzz.sh FUZZER SEED_DIR WORK_DIR     (HT_FUZZ_SECONDS, default 60)
+# Runs the libFuzzer target on the seed corpus, one job, from a fixed seed:
+#   run_fuzz.sh FUZZER SEED_DIR WORK_DIR
+#     HT_FUZZ_RUNS=N: N inputs exactly (what CI runs: the same inputs every time, so a
+#       CI failure is reproducible and not luck); otherwise HT_FUZZ_SECONDS (default 60)
+#       bounds the time. HT_FUZZ_SEED (default 1) seeds the mutations; a random seed
+#       (HT_FUZZ_SEED=0) is for exploring by hand.
 #   run_fuzz.sh --skip                       (a build without the fuzzer: exit 77)
 # New inputs go to WORK_DIR/corpus, never into the seed folder; a crash leaves its input
 # in WORK_DIR/artifacts and fails the test (add it to the seed corpus once fixed).
@@ -13,12 +17,15 @@ if [ "${1:-}" = --skip ]; then
 fi
 fuzzer="$1" seeds="$2" work="$3"
 seconds="${HT_FUZZ_SECONDS:-60}"
+seed="${HT_FUZZ_SEED:-1}"
+if [ -n "${HT_FUZZ_RUNS:-}" ]; then bound=(-runs="$HT_FUZZ_RUNS"); what="$HT_FUZZ_RUNS inputs"
+else bound=(-max_total_time="$seconds"); what="${seconds} s"; fi
 rm -rf "$work" && mkdir -p "$work/corpus" "$work/artifacts"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
 # -timeout: one input may take 20 s (a hang is a finding); -max_len: OBJ texts up to 16 kB;
 # -rss_limit_mb: 2 GB (a memory blow-up is a finding).
-"$fuzzer" -max_total_time="$seconds" -jobs=1 -workers=1 -timeout=20 -max_len=16384 \
+"$fuzzer" "${bound[@]}" -seed="$seed" -jobs=1 -workers=1 -timeout=20 -max_len=16384 \
   -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$work/artifacts/" \
   "$work/corpus" "$seeds" >"$work/log" 2>&1
 status=$?
@@ -34,4 +41,4 @@ if [ $status -ne 0 ] || [ -n "$findings" ]; then
   ls -l "$work/artifacts"
   exit 1
 fi
-echo "fuzz.prepare_surface: ${seconds} s, nothing found"
+echo "fuzz.prepare_surface: $what (seed $seed), nothing found"
