@@ -37,6 +37,9 @@ rm -rf "$reports" && mkdir -p "$reports"
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:log_path=$reports/asan"
 export LSAN_OPTIONS="suppressions=$root/Testing/Sanitizers/lsan.supp:fast_unwind_on_malloc=0:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$reports/ubsan"
+# The fuzz test runs a fixed set of inputs (seed 1, 3000 inputs, about a minute here): the
+# same every time. HT_FUZZ_RUNS= (empty) and HT_FUZZ_SECONDS=N explore by time instead.
+export HT_FUZZ_RUNS="${HT_FUZZ_RUNS-3000}"
 export HT_FUZZ_SECONDS="${HT_FUZZ_SECONDS:-60}"
 cd "$build"
 status=0
