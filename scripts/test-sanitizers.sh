@@ -5,7 +5,7 @@
 # ones and those on the larger real meshes (bunny, the smallest, stays: about 5 times
 # slower under the sanitizers, the others took 8 of 11 minutes), and fails on any
 # sanitizer report, even one a test tolerated. With clang and
-# libFuzzer it also builds the fuzzer and runs it for HT_FUZZ_SECONDS (default 60).
+# libFuzzer it also builds the fuzzer and runs it on 3000 inputs from seed 1 (HT_FUZZ_RUNS).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$root/build-asan"
