@@ -120,26 +120,33 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   }
   // What single moves leave: clusters of tangled tets moved together, then single moves
   // again, while that helps.
-  for (int round = 0; round < options.clusterRounds && report.local.badAfter > 0; ++round)
-  {
+  const auto clusterStage = [&]() {
     ClusterUntangleOptions clusterOptions = options.cluster;
     clusterOptions.box = scales;
     ClusterUntangleReport clusters;
-    ok = untangleClusters(mesh, movable, x, clusters, clusterOptions);
-    if (!ok)
-      return ok;
+    const Status status = untangleClusters(mesh, movable, x, clusters, clusterOptions);
     report.clusterSeconds += clusters.seconds;
     report.clustersSolved += clusters.solvedClusters;
+    if (status)
+      report.local.badAfter = clusters.badAfter;
+    return status;
+  };
+  for (int round = 0; round < options.clusterRounds && report.local.badAfter > 0; ++round)
+  {
     const int before = report.local.badAfter;
-    report.local.badAfter = clusters.badAfter;
-    if (clusters.badAfter == 0 || !reportProgress(progress, 0.5, "bijectivity: clusters"))
+    ok = clusterStage();
+    if (!ok)
+      return ok;
+    if (!reportProgress(progress, 0.5, "bijectivity: clusters"))
+      return Status::failure("cancelled");
+    if (report.local.badAfter == 0)
       break;
     LocalUntangleReport again;
     Points y = x;
     ok = untangleLocally(mesh, movable, y, again, local, stage(0.5, 0.6));
     if (!ok)
       return ok;
-    if (again.badAfter < clusters.badAfter)
+    if (again.badAfter < report.local.badAfter)
     {
       x = y;
       report.local.badAfter = again.badAfter;
@@ -174,18 +181,10 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
       return ok;
     }
     report.local.badAfter = again.badAfter;
-    if (again.badAfter > 0)
+    if (again.badAfter > 0 && !(ok = clusterStage()))
     {
-      ClusterUntangleOptions clusterOptions = options.cluster;
-      clusterOptions.box = scales;
-      ClusterUntangleReport clusters;
-      ok = untangleClusters(mesh, movable, x, clusters, clusterOptions);
-      if (!ok)
-      {
-        mesh.tets = originalTets;
-        return ok;
-      }
-      report.local.badAfter = clusters.badAfter;
+      mesh.tets = originalTets;
+      return ok;
     }
   }
   report.localSeconds = report.local.seconds;
