@@ -116,59 +116,105 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
     error = "the tet mesh is empty";
     return false;
   }
-  vtkNew<vtkHTBoundaryPartition> partition;
-  messages.watch(partition);
-  if (options.progress)
-    options.progress->watch(partition, "partition");
-  partition->SetInputData(0, mesh);
-  partition->SetFrame(options.frame);
-  partition->SetFrameRotation(const_cast<double*>(options.frameRotation));
-  partition->SetSplitFlatElements(options.splitFlatElements);
+  // Partition, forms and cuboid map in one frame; false with error set on a failure.
+  const auto mapInFrame = [&](int frame, ParameterizeResult& out, std::string& failure) {
+    MessageCollector stageMessages;
+    auto failed = [&](const char* stage) {
+      failure = std::string(stage) + ": " +
+        (stageMessages.errors.empty() ? std::string("failed") : stageMessages.errors.front());
+      return false;
+    };
+    vtkNew<vtkHTBoundaryPartition> partition;
+    stageMessages.watch(partition);
+    if (options.progress)
+      options.progress->watch(partition, "partition");
+    partition->SetInputData(0, mesh);
+    partition->SetFrame(frame);
+    partition->SetFrameRotation(const_cast<double*>(options.frameRotation));
+    partition->SetSplitFlatElements(options.splitFlatElements);
+    if (options.labels)
+    {
+      partition->SetMethod(vtkHTBoundaryPartition::UserLabels);
+      partition->SetInputData(1, options.labels);
+    }
+    else if (options.lockedLabels)
+      partition->SetInputData(1, options.lockedLabels);
+    auto start = std::chrono::steady_clock::now();
+    partition->Update();
+    out.secondsPartition = seconds(start);
+    if (!stageMessages.errors.empty())
+      return failed("partition");
+
+    vtkNew<vtkHTHarmonicForms> forms;
+    stageMessages.watch(forms);
+    if (options.progress)
+      options.progress->watch(forms, "harmonic forms");
+    forms->SetInputConnection(partition->GetOutputPort(0));
+    start = std::chrono::steady_clock::now();
+    forms->Update();
+    out.secondsForms = seconds(start);
+    if (!stageMessages.errors.empty())
+      return failed("harmonic forms");
+
+    vtkNew<vtkHTCuboidMap> cuboid;
+    stageMessages.watch(cuboid);
+    if (options.progress)
+      options.progress->watch(cuboid, "cuboid map");
+    cuboid->SetInputConnection(forms->GetOutputPort());
+    cuboid->SetEnforceBijectivity(options.enforceBijectivity);
+    start = std::chrono::steady_clock::now();
+    cuboid->Update();
+    out.secondsCuboid = seconds(start);
+    if (!stageMessages.errors.empty())
+      return failed("cuboid map");
+
+    out.volume = vtkUnstructuredGrid::SafeDownCast(cuboid->GetOutputDataObject(0));
+    out.cuboid = vtkUnstructuredGrid::SafeDownCast(cuboid->GetOutputDataObject(1));
+    out.patches = vtkPolyData::SafeDownCast(partition->GetOutputDataObject(1));
+    out.warnings = stageMessages.warnings;
+    return true;
+  };
   if (options.labels && options.lockedLabels)
   {
     error = "partition: user labels and locked labels exclude each other";
     return false;
   }
-  if (options.labels)
+  const double secondsTetrahedralize = result.secondsTetrahedralize;
+  if (!mapInFrame(options.frame, result, error))
+    return false;
+  result.secondsTetrahedralize = secondsTetrahedralize;
+
+  // Frame = auto: the principal frame first; where the repair leaves it folded, the frame
+  // search (decisions section 24), and the better of the two maps is kept.
+  const auto badness = [](const ParameterizeResult& r) {
+    vtkFieldData* f = r.volume->GetFieldData();
+    return field(f, "InvertedTetrahedra") + field(f, "OutsideCuboid");
+  };
+  const int PrincipalAxes = 0, Search = 3;
+  if (options.frameFallback && options.frame == PrincipalAxes && options.enforceBijectivity &&
+    !options.labels && badness(result) > 0)
   {
-    partition->SetMethod(vtkHTBoundaryPartition::UserLabels);
-    partition->SetInputData(1, options.labels);
+    const auto start = std::chrono::steady_clock::now();
+    ParameterizeResult searched;
+    std::string searchError;
+    result.fallback.tried = true;
+    result.fallback.principalInverted = field(result.volume->GetFieldData(), "InvertedTetrahedra");
+    result.fallback.principalOutside = field(result.volume->GetFieldData(), "OutsideCuboid");
+    if (!mapInFrame(Search, searched, searchError))
+      result.fallback.error = searchError; // the principal frame's map stands
+    else if (badness(searched) < badness(result))
+    {
+      searched.secondsTetrahedralize = secondsTetrahedralize;
+      searched.fallback = result.fallback;
+      result = searched;
+      result.fallback.used = true;
+    }
+    result.fallback.seconds = seconds(start);
+    if (!result.fallback.used)
+      result.warnings.push_back("the frame search was tried too and did no better" +
+        (result.fallback.error.empty() ? std::string() : " (" + result.fallback.error + ")"));
   }
-  else if (options.lockedLabels)
-    partition->SetInputData(1, options.lockedLabels);
-  auto start = std::chrono::steady_clock::now();
-  partition->Update();
-  result.secondsPartition = seconds(start);
-  if (!messages.errors.empty())
-    return stageFailed("partition");
-
-  vtkNew<vtkHTHarmonicForms> forms;
-  messages.watch(forms);
-  if (options.progress)
-    options.progress->watch(forms, "harmonic forms");
-  forms->SetInputConnection(partition->GetOutputPort(0));
-  start = std::chrono::steady_clock::now();
-  forms->Update();
-  result.secondsForms = seconds(start);
-  if (!messages.errors.empty())
-    return stageFailed("harmonic forms");
-
-  vtkNew<vtkHTCuboidMap> cuboid;
-  messages.watch(cuboid);
-  if (options.progress)
-    options.progress->watch(cuboid, "cuboid map");
-  cuboid->SetInputConnection(forms->GetOutputPort());
-  cuboid->SetEnforceBijectivity(options.enforceBijectivity);
-  start = std::chrono::steady_clock::now();
-  cuboid->Update();
-  result.secondsCuboid = seconds(start);
-  if (!messages.errors.empty())
-    return stageFailed("cuboid map");
-
-  result.volume = vtkUnstructuredGrid::SafeDownCast(cuboid->GetOutputDataObject(0));
-  result.cuboid = vtkUnstructuredGrid::SafeDownCast(cuboid->GetOutputDataObject(1));
-  result.patches = vtkPolyData::SafeDownCast(partition->GetOutputDataObject(1));
-  result.warnings = messages.warnings;
+  result.warnings.insert(result.warnings.begin(), messages.warnings.begin(), messages.warnings.end());
   return true;
 }
 
@@ -287,6 +333,15 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("self_intersections_left", (long long)field(f, "SelfIntersectionsLeft"));
   json.value("repair_hausdorff_distance", field(f, "RepairHausdorffDistance"));
   json.value("dropped_components", (long long)field(f, "DroppedComponents"));
+  json.beginObject("frame_fallback");
+  json.value("tried", result.fallback.tried);
+  json.value("used", result.fallback.used);
+  json.value("principal_inverted", (long long)result.fallback.principalInverted);
+  json.value("principal_outside_cuboid", (long long)result.fallback.principalOutside);
+  if (!result.fallback.error.empty())
+    json.value("error", result.fallback.error);
+  json.value("seconds", result.fallback.seconds);
+  json.endObject();
   json.beginObject("timings_s");
   json.value("tetrahedralize", result.secondsTetrahedralize);
   json.value("partition", result.secondsPartition);

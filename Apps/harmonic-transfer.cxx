@@ -37,7 +37,7 @@ const char* const kUsage =
   "commands:\n"
   "  parameterize --input SURFACE --output DIR [--target-vertices N] [--max-volume V]\n"
   "               [--radius-edge R] [--min-dihedral DEG] [--no-preserve-surface]\n"
-  "               [--frame principal|world|rotation|search] [--frame-rotation X,Y,Z]\n"
+  "               [--frame auto|principal|world|rotation|search] [--frame-rotation X,Y,Z]\n"
   "               [--patches FILE | --locked-patches FILE] [--largest-component]\n"
   "               [--repair-self-intersections]\n"
   "               [--no-self-intersection-check] [--tetgen-time-limit SECONDS]\n"
@@ -46,12 +46,15 @@ const char* const kUsage =
   "      tetrahedra), partitions its boundary into six patches and computes the cuboid\n"
   "      map. Writes DIR/volume.vtu, DIR/cuboid.vtu, DIR/patches.vtp and DIR/report.json.\n"
   "      --frame: the cuboid axes u, v, w (front = +u, left = +v, top = +w): the shape's\n"
-  "      principal axes matched to x, y, z (default), the world axes, or the world axes\n"
+  "      principal axes matched to x, y, z, the world axes, or the world axes\n"
   "      turned by --frame-rotation X,Y,Z: degrees about x, y, z as in ParaView's\n"
   "      Transform filter (Rz Rx Ry); given alone it implies --frame rotation. search:\n"
   "      the principal axes and 11 turns of them, each partitioned and solved, and the\n"
   "      one whose map the repair leaves with the fewest inverted tets wins (about 13\n"
-  "      solves; for shapes whose principal frame folds, e.g. CAD parts).\n"
+  "      solves; for shapes whose principal frame folds, e.g. CAD parts). auto (the\n"
+  "      default): the principal axes, and the search only where their repaired map\n"
+  "      still folds or leaves the cuboid; the better map is kept (report.json:\n"
+  "      frame_fallback).\n"
   "      --patches FILE: user labels, a .txt with one label 0..5 per input triangle\n"
   "      (front back left right top bottom) or a surface file with a PatchId cell array.\n"
   "      --locked-patches FILE: labels the automatic partition must keep, a .txt with one\n"
@@ -225,10 +228,12 @@ int parameterizeCommand(int argc, char** argv)
     return fail("--target-vertices must be between 0 and 100000000");
   options.preserveSurface = !args.has("no-preserve-surface");
   const std::string frame =
-    args.text("frame", args.has("frame-rotation") ? "rotation" : "principal");
-  if (frame != "principal" && frame != "world" && frame != "rotation" && frame != "search")
-    return fail("--frame must be 'principal', 'world', 'rotation' or 'search'");
+    args.text("frame", args.has("frame-rotation") ? "rotation" : "auto");
+  if (frame != "auto" && frame != "principal" && frame != "world" && frame != "rotation" &&
+    frame != "search")
+    return fail("--frame must be 'auto', 'principal', 'world', 'rotation' or 'search'");
   options.frame = frame == "world" ? 1 : frame == "rotation" ? 2 : frame == "search" ? 3 : 0;
+  options.frameFallback = frame == "auto";
   if (frame == "rotation" && !args.has("frame-rotation"))
     return fail("--frame rotation needs --frame-rotation X,Y,Z (degrees)");
   if (frame != "rotation" && args.has("frame-rotation"))

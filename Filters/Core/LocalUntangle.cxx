@@ -3,6 +3,8 @@
 #include "MapQuality.h"
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +19,8 @@ namespace ht
 {
 namespace
 {
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
 // Tets around each vertex, in compressed rows.
 struct VertexTets
 {
@@ -306,6 +310,15 @@ Status untangleLocally(const TetMesh& source, const std::vector<unsigned char>& 
   int best = report.badBefore, stalled = 0, rings = 0, level = 0;
   Points bestPositions = x; // the absolute phase can tangle more than it untangles
   std::vector<char> queued(static_cast<size_t>(n), 0);
+  std::vector<int> lastQueue; // the entries of queued that are set
+  const auto isOutside = [&](int i) {
+    return options.box.minCoeff() > 0 && movable[size_t(i)] &&
+      ((x.row(i).array() < 0).any() || (x.row(i).array() > options.box.transpose().array()).any());
+  };
+  std::vector<int> outside;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (isOutside(int(i)))
+      outside.push_back(int(i));
   double minJ = std::numeric_limits<double>::infinity();
   for (int sweep = 0; sweep < options.maxSweeps && !bad.empty(); ++sweep)
   {
@@ -313,7 +326,8 @@ Status untangleLocally(const TetMesh& source, const std::vector<unsigned char>& 
       return Status::failure("cancelled");
     // The movable vertices of the tets below the target, grown by `rings` rings.
     std::vector<int> queue;
-    std::fill(queued.begin(), queued.end(), 0);
+    for (int i : lastQueue)
+      queued[size_t(i)] = 0;
     for (int t : bad)
       for (int k = 0; k < 4; ++k)
       {
@@ -324,14 +338,13 @@ Status untangleLocally(const TetMesh& source, const std::vector<unsigned char>& 
           queue.push_back(i);
         }
       }
-    if (options.box.minCoeff() > 0)
-      for (Eigen::Index i = 0; i < n; ++i)
-        if (!queued[size_t(i)] && movable[size_t(i)] &&
-          ((x.row(i).array() < 0).any() || (x.row(i).array() > options.box.transpose().array()).any()))
-        {
-          queued[size_t(i)] = 1;
-          queue.push_back(int(i));
-        }
+    // Vertices outside the cuboid: found once; a move ends inside, so the list only shrinks.
+    for (int i : outside)
+      if (!queued[size_t(i)] && isOutside(i))
+      {
+        queued[size_t(i)] = 1;
+        queue.push_back(i);
+      }
     for (int ring = 0; ring < rings; ++ring)
     {
       const size_t size = queue.size();
@@ -360,6 +373,9 @@ Status untangleLocally(const TetMesh& source, const std::vector<unsigned char>& 
     }
     report.moves += int(moved.size());
     ++report.sweeps;
+    lastQueue.swap(queue);
+    outside.erase(std::remove_if(outside.begin(), outside.end(), [&](int i) { return !isOutside(i); }),
+      outside.end());
     // Only the tets around moved vertices can have changed: recheck those.
     std::vector<int> newlyBad;
     for (int i : moved)
@@ -572,78 +588,143 @@ Status untangleClusters(const TetMesh& source, const std::vector<unsigned char>&
       };
       // Levenberg-Marquardt on the penalty: det J is affine in each vertex, so its
       // linearization in all the region's coordinates at once is exact to first order.
-      Points y = x;
-      double q0 = penalty(y), mu = 1e-3, checkpoint = q0;
-      for (int iteration = 0; iteration < options.iterations && q0 > 0; ++iteration)
+      // The normal equations are sparse (a tet couples its own vertices): their pattern,
+      // every pair of variables sharing a tet, is set once per region and each step only
+      // refactorizes.
+      static const int order[4][4] = { { 0, 1, 2, 3 }, { 1, 0, 3, 2 }, { 2, 3, 0, 1 }, { 3, 2, 1, 0 } };
+      std::vector<int> slots(tets.size() * 12, -1); // the variable of each corner coordinate
+      std::vector<Eigen::Triplet<double, int>> pattern;
+      for (size_t q = 0; q < tets.size(); ++q)
       {
-        // Stalled: less than 1% lower than ten steps ago.
-        if (iteration > 0 && iteration % 10 == 0)
+        for (int k = 0; k < 4; ++k)
+          for (int c = 0; c < 3; ++c)
+            slots[q * 12 + size_t(k) * 3 + size_t(c)] =
+              variableOf[size_t(source.tets(tets[q], k)) * 3 + size_t(c)];
+        for (size_t a = 0; a < 12; ++a)
+          for (size_t b = 0; b < 12; ++b)
+            if (slots[q * 12 + a] >= 0 && slots[q * 12 + b] >= 0)
+              pattern.emplace_back(slots[q * 12 + a], slots[q * 12 + b], 0.0);
+      }
+      for (int v = 0; v < variables; ++v)
+        pattern.emplace_back(v, v, 0.0);
+      SparseMatrix H(variables, variables);
+      H.setFromTriplets(pattern.begin(), pattern.end());
+      H.makeCompressed();
+      // Where each tet's 12 x 12 block and each diagonal entry live in H's values.
+      std::vector<int> where(tets.size() * 144, -1), diagonal(static_cast<size_t>(variables));
+      for (size_t q = 0; q < tets.size(); ++q)
+        for (size_t a = 0; a < 12; ++a)
+          for (size_t b = 0; b < 12; ++b)
+            if (slots[q * 12 + a] >= 0 && slots[q * 12 + b] >= 0)
+              where[q * 144 + a * 12 + b] =
+                int(&H.coeffRef(slots[q * 12 + a], slots[q * 12 + b]) - H.valuePtr());
+      for (int v = 0; v < variables; ++v)
+        diagonal[size_t(v)] = int(&H.coeffRef(v, v) - H.valuePtr());
+      Eigen::SimplicialLDLT<SparseMatrix> solver;
+      solver.analyzePattern(H);
+      // Two dampings: mu times the largest curvature (isotropic), and Marquardt's, mu
+      // times each variable's own curvature. The harmonic map squeezes some layers a
+      // billionfold across and not along (armadillo: heights 1e-8 under edges 1e-3);
+      // there the isotropic damping freezes the moves along the layer that untangle it,
+      // while elsewhere it is the better one (Marquardt's alone left spot 4 and max-planck
+      // 2 tets). The scaled one runs where the isotropic one leaves the region tangled,
+      // and the region keeps the better result.
+      const auto levenbergMarquardt = [&](bool scaled) {
+        Points y = x;
+        double q0 = penalty(y), mu = 1e-3, checkpoint = q0;
+        Eigen::VectorXd g(variables), curvature(variables);
+        for (int iteration = 0; iteration < options.iterations && q0 > 0; ++iteration)
         {
-          if (q0 > 0.99 * checkpoint)
+          // Stalled: less than 1% lower than ten steps ago.
+          if (iteration > 0 && iteration % 10 == 0)
+          {
+            if (q0 > 0.99 * checkpoint)
+              break;
+            checkpoint = q0;
+          }
+          std::fill(H.valuePtr(), H.valuePtr() + H.nonZeros(), 0.0);
+          g.setZero();
+          for (size_t q = 0; q < tets.size(); ++q)
+          {
+            const double r = tau[q] - det(y, q);
+            if (r <= 0)
+              continue;
+            const auto& tet = source.tets.row(tets[q]);
+            double gradient[12];
+            for (int k = 0; k < 4; ++k)
+            {
+              const Eigen::Vector3d p1 = y.row(tet[order[k][1]]).transpose();
+              const Eigen::Vector3d p2 = y.row(tet[order[k][2]]).transpose();
+              const Eigen::Vector3d p3 = y.row(tet[order[k][3]]).transpose();
+              const Eigen::Vector3d d = -(p2 - p1).cross(p3 - p1) / (6.0 * volume[q]);
+              for (int c = 0; c < 3; ++c)
+                gradient[k * 3 + c] = d[c];
+            }
+            for (size_t a = 0; a < 12; ++a)
+            {
+              if (slots[q * 12 + a] < 0)
+                continue;
+              g[slots[q * 12 + a]] -= r * gradient[a];
+              for (size_t b = 0; b < 12; ++b)
+                if (where[q * 144 + a * 12 + b] >= 0)
+                  H.valuePtr()[where[q * 144 + a * 12 + b]] += gradient[a] * gradient[b];
+            }
+          }
+          for (int v = 0; v < variables; ++v)
+            curvature[v] = H.valuePtr()[diagonal[size_t(v)]];
+          const double largest = curvature.maxCoeff() + 1e-300, floor = 1e-12 * largest;
+          bool improved = false;
+          for (int attempt = 0; attempt < 12 && !improved; ++attempt, mu *= 10)
+          {
+            SparseMatrix A = H;
+            for (int v = 0; v < variables; ++v)
+              A.valuePtr()[diagonal[size_t(v)]] +=
+                mu * (scaled ? std::max(curvature[v], floor) : largest);
+            solver.factorize(A);
+            if (solver.info() != Eigen::Success)
+              continue;
+            const Eigen::VectorXd step = -solver.solve(g);
+            if (!step.allFinite())
+              continue;
+            Points z = y;
+            for (int i : vertices)
+              for (int k = 0; k < 3; ++k)
+              {
+                const int v = variableOf[size_t(i) * 3 + size_t(k)];
+                if (v >= 0) // the walls are hard: the step is projected into the cuboid
+                  z(i, k) = options.box[k] > 0 ? std::clamp(z(i, k) + step[v], 0.0, options.box[k])
+                                               : z(i, k) + step[v];
+              }
+            const double q1 = penalty(z);
+            if (q1 < q0)
+            {
+              improved = q0 - q1 > 1e-14 * q0;
+              y = std::move(z);
+              q0 = q1;
+              mu = std::max(mu / 100, 1e-9);
+            }
+          }
+          ++report.iterations;
+          if (!improved)
             break;
-          checkpoint = q0;
         }
-        Eigen::MatrixXd H = Eigen::MatrixXd::Zero(variables, variables);
-        Eigen::VectorXd g = Eigen::VectorXd::Zero(variables);
-        static const int order[4][4] = { { 0, 1, 2, 3 }, { 1, 0, 3, 2 }, { 2, 3, 0, 1 }, { 3, 2, 1, 0 } };
-        std::vector<std::pair<int, double>> row;
-        for (size_t q = 0; q < tets.size(); ++q)
+        return y;
+      };
+      const auto tangled = [&](const Points& y) {
+        int count = 0;
+        for (int t : tets)
         {
-          const double r = tau[q] - det(y, q);
-          if (r <= 0)
-            continue;
-          row.clear();
-          const auto& tet = source.tets.row(tets[q]);
-          for (int k = 0; k < 4; ++k)
-          {
-            const Eigen::Vector3d p1 = y.row(tet[order[k][1]]).transpose();
-            const Eigen::Vector3d p2 = y.row(tet[order[k][2]]).transpose();
-            const Eigen::Vector3d p3 = y.row(tet[order[k][3]]).transpose();
-            const Eigen::Vector3d gradient = -(p2 - p1).cross(p3 - p1) / (6.0 * volume[q]);
-            for (int c = 0; c < 3; ++c)
-            {
-              const int v = variableOf[size_t(tet[k]) * 3 + size_t(c)];
-              if (v >= 0)
-                row.emplace_back(v, gradient[c]);
-            }
-          }
-          for (const auto& [a, ga] : row)
-          {
-            g[a] -= r * ga;
-            for (const auto& [b, gb] : row)
-              H(a, b) += ga * gb;
-          }
+          const auto& tet = source.tets.row(t);
+          count += orientation3d(&y(tet[0], 0), &y(tet[1], 0), &y(tet[2], 0), &y(tet[3], 0)) <= 0;
         }
-        const double scale = H.diagonal().maxCoeff() + 1e-300;
-        bool improved = false;
-        for (int attempt = 0; attempt < 12 && !improved; ++attempt, mu *= 10)
-        {
-          Eigen::MatrixXd A = H;
-          A.diagonal().array() += mu * scale;
-          const Eigen::VectorXd step = -A.ldlt().solve(g);
-          if (!step.allFinite())
-            continue;
-          Points z = y;
-          for (int i : vertices)
-            for (int k = 0; k < 3; ++k)
-            {
-              const int v = variableOf[size_t(i) * 3 + size_t(k)];
-              if (v >= 0) // the walls are hard: the step is projected into the cuboid
-                z(i, k) = options.box[k] > 0 ? std::clamp(z(i, k) + step[v], 0.0, options.box[k])
-                                             : z(i, k) + step[v];
-            }
-          const double q1 = penalty(z);
-          if (q1 < q0)
-          {
-            improved = q0 - q1 > 1e-14 * q0;
-            y = std::move(z);
-            q0 = q1;
-            mu = std::max(mu / 100, 1e-9);
-          }
-        }
-        ++report.iterations;
-        if (!improved)
-          break;
+        return count;
+      };
+      Points y = levenbergMarquardt(false);
+      if (tangled(y) > 0)
+      {
+        Points z = levenbergMarquardt(true);
+        if (tangled(z) < tangled(y))
+          y = std::move(z);
       }
       // Kept when the region has fewer tangled tets (exact predicate) and stays in the box.
       Points kept = x;
