@@ -1,10 +1,12 @@
 // The bijectivity repair on every real mesh of the shared data folder, at the default
 // size and at a coarse one (15,000 target vertices), through the core pipeline: TetGen,
-// partition (principal axes; fandisk with the frame search, FrameSearch.h), flat split,
-// the three forms, integration, repair. Each run prints the inverted tets before and after.
-// After the repair: zero inverted tets (armadillo: at most the few left in its thousandfold
-// compressed regions, docs/decisions.md section 17), no vertex outside the cuboid, no
-// folded boundary triangle, u, v, w in [0, 1], and every patch vertex exactly on its face.
+// partition, flat split, the three forms, integration, repair. As the CLI's --frame auto
+// does (docs/decisions.md section 24): the principal axes first, and where their repaired
+// map still folds or leaves the cuboid, the frame search (FrameSearch.h), the better map
+// kept. Each run prints the inverted tets before and after, and the principal frame's
+// count when the search ran. After the repair: zero inverted tets, no vertex outside the
+// cuboid, no folded boundary triangle, u, v, w in [0, 1], and every patch vertex exactly
+// on its face.
 #include "Bijectivity.h"
 #include "BoundaryEmbedding.h"
 #include "BoundarySurface.h"
@@ -30,17 +32,11 @@ struct Repaired
   ht::BijectivityReport report;
 };
 
-// The core pipeline; false (with a failure recorded) when a stage fails.
-bool parameterize(const std::string& path, int targetVertices, bool search,
+// The core pipeline from a tet mesh; false (with a failure recorded) when a stage fails.
+bool parameterize(const ht::TetrahedralizeResult& tets, bool search,
   const ht::BijectivityOptions& repairOptions, Repaired& out)
 {
-  ht::TetrahedralizeOptions tetOptions;
-  tetOptions.targetVertices = targetVertices;
-  ht::TetrahedralizeResult tets;
-  ht::Status ok = ht::tetrahedralize(ht::testing::readObj(path), tetOptions, tets);
-  EXPECT_TRUE(ok.ok) << ok.message;
-  if (!ok)
-    return false;
+  ht::Status ok = ht::Status::success();
   const ht::SurfaceMesh boundary = ht::extractBoundary(tets.mesh).surface;
   Eigen::Matrix3d frame = ht::principalAxesFrame(boundary);
   if (search)
@@ -79,12 +75,20 @@ bool parameterize(const std::string& path, int targetVertices, bool search,
   return ok.ok;
 }
 
-// At most this many tets stay inverted. Zero but for armadillo, whose harmonic map
-// compresses its extremities until tets have image edges of 1e-12 of the cuboid; the
-// few it keeps (7 of 453k at default size) sit there.
-int allowedInverted(const std::string& name)
+bool parameterize(const std::string& path, int targetVertices, bool search,
+  const ht::BijectivityOptions& repairOptions, Repaired& out)
 {
-  return name == "armadillo" ? 20 : 0;
+  ht::TetrahedralizeOptions tetOptions;
+  tetOptions.targetVertices = targetVertices;
+  ht::TetrahedralizeResult tets;
+  const ht::Status ok = ht::tetrahedralize(ht::testing::readObj(path), tetOptions, tets);
+  EXPECT_TRUE(ok.ok) << ok.message;
+  return ok.ok && parameterize(tets, search, repairOptions, out);
+}
+
+int badness(const ht::BijectivityReport& report)
+{
+  return report.invertedAfter + report.outsideAfter;
 }
 
 class BijectivityRealMesh : public ::testing::TestWithParam<std::tuple<const char*, int>>
@@ -99,17 +103,31 @@ TEST_P(BijectivityRealMesh, RepairLeavesTheMapOneToOne)
   const std::string path = ht::testing::sharedMesh(name + ".obj");
   if (path.empty())
     GTEST_SKIP() << name << ".obj not found in HT_SHARED_DATA_DIR (" << HT_SHARED_DATA_DIR << ")";
-  const bool search = name == "fandisk"; // its principal frame: decisions.md section 21
+  ht::TetrahedralizeOptions tetOptions;
+  tetOptions.targetVertices = targetVertices;
+  ht::TetrahedralizeResult tets;
+  const ht::Status ok = ht::tetrahedralize(ht::testing::readObj(path), tetOptions, tets);
+  ASSERT_TRUE(ok.ok) << ok.message;
   Repaired r;
-  ASSERT_TRUE(parameterize(path, targetVertices, search, {}, r));
+  ASSERT_TRUE(parameterize(tets, false, {}, r));
+  std::string frame = "principal frame";
+  if (badness(r.report) > 0)
+  {
+    Repaired searched;
+    ASSERT_TRUE(parameterize(tets, true, {}, searched));
+    frame = "frame search (principal frame: " + std::to_string(r.report.invertedAfter) +
+      " inverted, " + std::to_string(r.report.outsideAfter) + " outside)";
+    if (badness(searched.report) < badness(r.report))
+      r = std::move(searched);
+  }
   const ht::BijectivityReport& report = r.report;
   std::printf("%s at %s: %lld vertices, %lld tets; inverted %d -> %d, outside %d -> %d, "
-              "mean MIPS %.2f -> %.2f, repair %.2f s%s\n",
+              "mean MIPS %.2f -> %.2f, repair %.2f s, %s\n",
     name.c_str(), targetVertices ? std::to_string(targetVertices).c_str() : "default size",
     (long long)r.mesh.points.rows(), (long long)r.mesh.tets.rows(), report.invertedBefore,
     report.invertedAfter, report.outsideBefore, report.outsideAfter, report.meanMipsBefore,
-    report.meanMipsAfter, report.seconds, search ? " (frame search)" : "");
-  EXPECT_LE(report.invertedAfter, allowedInverted(name));
+    report.meanMipsAfter, report.seconds, frame.c_str());
+  EXPECT_EQ(report.invertedAfter, 0);
   EXPECT_EQ(report.flatAfter, 0);
   EXPECT_EQ(report.outsideAfter, 0);
   EXPECT_EQ(ht::countFoldedBoundaryTriangles(r.mesh, r.masks, r.parameter), 0);
