@@ -355,6 +355,11 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("scale", field(f, "ScaleSeconds"));
   json.value("integrate", field(f, "IntegrateSeconds"));
   json.value("repair", field(f, "RepairSeconds"));
+  json.value("repair_boundary", field(f, "RepairBoundarySeconds"));
+  json.value("repair_follow", field(f, "RepairFollowSeconds"));
+  json.value("repair_local", field(f, "RepairLocalSeconds"));
+  json.value("repair_clusters", field(f, "RepairClusterSeconds"));
+  json.value("repair_flips", field(f, "RepairFlipSeconds"));
   json.value("cuboid_stage", result.secondsCuboid);
   json.value("total", totalSeconds);
   json.endObject();

@@ -38,6 +38,11 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   const auto start = std::chrono::steady_clock::now();
   report = {};
   // The figures of a map, before or after.
+  // Seconds since t, for the report's per-stage timings.
+  const auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  auto stageStart = start;
   const auto record = [&](const MapQuality& q, const Points& map, int& inverted, int& flat,
                         double& meanMips, double& maxMips, double& minJacobian, int& outside) {
     inverted = q.inverted;
@@ -53,9 +58,12 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   if (!reportProgress(progress, 0.0, "bijectivity: boundary"))
     return Status::failure("cancelled");
   Points x = parameter;
+  stageStart = std::chrono::steady_clock::now();
   Status ok = embedBoundaryBijectively(mesh, masks, scales, x, report.boundary);
+  report.boundarySeconds = since(stageStart);
   if (!ok)
     return ok;
+  stageStart = std::chrono::steady_clock::now();
   if (!reportProgress(progress, 0.1, "bijectivity: interior"))
     return Status::failure("cancelled");
   // The interior follows the boundary's changes: the displacement of the boundary,
@@ -80,6 +88,7 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
     }
   }
 
+  report.followSeconds = since(stageStart);
   // Interior: vertex by vertex first (fast, local); what stays tangled goes to the
   // elliptic untangling of its neighbourhood, then vertex by vertex again.
   // Boundary vertices slide in their faces and along their cuboid edges (corners stay);
@@ -96,7 +105,13 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   };
   LocalUntangleOptions local = options.local;
   local.box = scales;
-  ok = untangleLocally(mesh, movable, x, report.local, local, stage(0.1, 0.4));
+  // Every local untangling, its seconds summed in the report.
+  const auto localStage = [&](Points& y, LocalUntangleReport& r, const ProgressCallback& p) {
+    const Status status = untangleLocally(mesh, movable, y, r, local, p);
+    report.localSeconds += r.seconds;
+    return status;
+  };
+  ok = localStage(x, report.local, stage(0.1, 0.4));
   if (!ok)
     return ok;
   // Restarted from its first target while each round leaves fewer tangled tets: a round
@@ -106,7 +121,7 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   {
     LocalUntangleReport again;
     Points y = x;
-    ok = untangleLocally(mesh, movable, y, again, local, stage(0.4, 0.5));
+    ok = localStage(y, again, stage(0.4, 0.5));
     if (!ok)
       return ok;
     report.local.sweeps += again.sweeps;
@@ -143,7 +158,7 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
       break;
     LocalUntangleReport again;
     Points y = x;
-    ok = untangleLocally(mesh, movable, y, again, local, stage(0.5, 0.6));
+    ok = localStage(y, again, stage(0.5, 0.6));
     if (!ok)
       return ok;
     if (again.badAfter < report.local.badAfter)
@@ -174,7 +189,7 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
       return Status::failure("cancelled");
     }
     LocalUntangleReport again;
-    ok = untangleLocally(mesh, movable, x, again, local, stage(0.6, 0.7));
+    ok = localStage(x, again, stage(0.6, 0.7));
     if (!ok)
     {
       mesh.tets = originalTets;
@@ -187,7 +202,6 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
       return ok;
     }
   }
-  report.localSeconds = report.local.seconds;
   if (report.local.badAfter > report.local.unmovable && options.globalFallback)
   {
     ok = untangleParameterization(mesh, masks, scales, x, report.interior, options.untangle,
@@ -195,14 +209,13 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
     if (!ok)
       return ok;
     LocalUntangleReport again;
-    ok = untangleLocally(mesh, movable, x, again, local, stage(0.9, 1.0));
+    ok = localStage(x, again, stage(0.9, 1.0));
     if (!ok)
       return ok;
     report.local.sweeps += again.sweeps;
     report.local.moves += again.moves;
     report.local.badAfter = again.badAfter;
     report.local.unmovable = again.unmovable;
-    report.localSeconds += again.seconds;
   }
   // The boundary slid: its folds are counted again on the final positions.
   report.boundary.foldedAfter = countFoldedBoundaryTriangles(mesh, masks, x);

@@ -43,7 +43,9 @@ struct BijectivityReport
   BoundaryEmbeddingReport boundary;
   LocalUntangleReport local; // vertex by vertex (both rounds)
   UntangleReport interior;   // the elliptic untangling, when it ran
-  double localSeconds = 0;
+  double boundarySeconds = 0; // step 1, the boundary embedding
+  double followSeconds = 0;   // the interior following the boundary (three solves)
+  double localSeconds = 0;    // every round of single moves
   double clusterSeconds = 0;
   int clustersSolved = 0;
   int flips = 0;              // flips applied (TetFlips.h)

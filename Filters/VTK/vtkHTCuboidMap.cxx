@@ -171,6 +171,12 @@ int vtkHTCuboidMap::RequestData(
   vtkHTCoreAdapter::setField(fields, "MinJacobianBeforeRepair", before.minJacobian);
   vtkHTCoreAdapter::setField(fields, "RepairApplied", double(repaired));
   vtkHTCoreAdapter::setField(fields, "RepairSeconds", repair.seconds);
+  // Where the repair's time went (Bijectivity.h: steps 2, 3, 4, 5, 6).
+  vtkHTCoreAdapter::setField(fields, "RepairBoundarySeconds", repair.boundarySeconds);
+  vtkHTCoreAdapter::setField(fields, "RepairFollowSeconds", repair.followSeconds);
+  vtkHTCoreAdapter::setField(fields, "RepairLocalSeconds", repair.localSeconds);
+  vtkHTCoreAdapter::setField(fields, "RepairClusterSeconds", repair.clusterSeconds);
+  vtkHTCoreAdapter::setField(fields, "RepairFlipSeconds", repair.flipSeconds);
   vtkHTCoreAdapter::setField(fields, "RepairIterations", double(repair.interior.outerIterations));
   vtkHTCoreAdapter::setField(fields, "OutsideBeforeRepair", double(repaired ? repair.outsideBefore
                                                                              : ht::countOutsideCuboid(map.parameter, map.scales)));
