@@ -200,6 +200,10 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
     result.fallback.tried = true;
     result.fallback.principalInverted = field(result.volume->GetFieldData(), "InvertedTetrahedra");
     result.fallback.principalOutside = field(result.volume->GetFieldData(), "OutsideCuboid");
+    if (options.progress)
+      options.progress->show("frame search", 0.0,
+        "the principal frame left " + std::to_string((long long)result.fallback.principalInverted) +
+          " inverted tets");
     if (!mapInFrame(Search, searched, searchError))
       result.fallback.error = searchError; // the principal frame's map stands
     else if (badness(searched) < badness(result))
