@@ -5,6 +5,7 @@
 #include "TetFlips.h"
 #include "TetGeometry.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace ht
@@ -106,8 +107,15 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   LocalUntangleOptions local = options.local;
   local.box = scales;
   // Every local untangling, its seconds summed in the report.
+  // The first call untangles nearly everything; the later ones (restarts, after the
+  // clusters and the flips) start from a few stuck tets, where growing rings of moving
+  // vertices costs most of their time and changed no count on the real meshes.
+  LocalUntangleOptions later = local;
+  later.maxRings = std::min(local.maxRings, options.laterMaxRings);
+  bool first = true;
   const auto localStage = [&](Points& y, LocalUntangleReport& r, const ProgressCallback& p) {
-    const Status status = untangleLocally(mesh, movable, y, r, local, p);
+    const Status status = untangleLocally(mesh, movable, y, r, first ? local : later, p);
+    first = false;
     report.localSeconds += r.seconds;
     return status;
   };

@@ -24,6 +24,9 @@ struct BijectivityOptions
   bool slideBoundary = true;
   LocalUntangleOptions local;
   int localRounds = 3; // local untanglings in a row, while each leaves fewer tangled tets
+  // Rings the local untanglings after the first may grow (the first: local.maxRings).
+  // 0 took armadillo's repair at 95k from 10.9 to 7.7 s with the same counts everywhere.
+  int laterMaxRings = 0;
   ClusterUntangleOptions cluster; // then clusters of tangled tets moved together
   int clusterRounds = 2;
   // Then topological flips of the mesh valid in both spaces (TetFlips.h), each round

@@ -3,13 +3,16 @@
 # the repaired principal map still folds; the better map is kept and report.json says so
 # (frame_fallback). On fandisk the principal frame folds after the repair (measured 559
 # inverted tets) and the search's frame does not; on the bundled blob the principal frame
-# is one to one and the search does not run.
+# is one to one and the search does not run. The last argument picks the part: blob or
+# fandisk (the sanitizer run skips the fandisk part, which takes minutes there).
 set -eu
 cli="$1"
 blob="$2"
 data="$3"
+part="$4"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
+if [ "$part" = blob ]; then
 "$cli" parameterize --input "$blob" --output "$out/blob" >/dev/null
 /usr/bin/python3 - "$out/blob/report.json" <<'PY'
 import json, sys
@@ -19,6 +22,8 @@ assert not r["frame_fallback"]["tried"] and not r["frame_fallback"]["used"], r["
 assert "frame_search" not in r["partition"], r["partition"]
 print("ok   blob: one to one in the principal frame, no search")
 PY
+exit 0
+fi
 if [ ! -f "$data/fandisk.obj" ]; then
   echo "skipped: the shared data folder is absent ($data); the fallback itself is untested"
   exit 77
