@@ -8,6 +8,7 @@
 #include "vtkHTHarmonicForms.h"
 #include "vtkHTTetrahedralize.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -119,15 +120,21 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
   // Partition, forms and cuboid map in one frame; false with error set on a failure.
   const auto mapInFrame = [&](int frame, ParameterizeResult& out, std::string& failure) {
     MessageCollector stageMessages;
-    auto failed = [&](const char* stage) {
-      failure = std::string(stage) + ": " +
-        (stageMessages.errors.empty() ? std::string("failed") : stageMessages.errors.front());
+    // Runs one filter, its messages collected and its progress shown; false with failure
+    // set when it raised an error.
+    const auto run = [&](vtkAlgorithm* filter, const char* stage, double& stageSeconds) {
+      stageMessages.watch(filter);
+      if (options.progress)
+        options.progress->watch(filter, stage);
+      const auto start = std::chrono::steady_clock::now();
+      filter->Update();
+      stageSeconds = seconds(start);
+      if (stageMessages.errors.empty())
+        return true;
+      failure = std::string(stage) + ": " + stageMessages.errors.front();
       return false;
     };
     vtkNew<vtkHTBoundaryPartition> partition;
-    stageMessages.watch(partition);
-    if (options.progress)
-      options.progress->watch(partition, "partition");
     partition->SetInputData(0, mesh);
     partition->SetFrame(frame);
     partition->SetFrameRotation(const_cast<double*>(options.frameRotation));
@@ -139,35 +146,17 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
     }
     else if (options.lockedLabels)
       partition->SetInputData(1, options.lockedLabels);
-    auto start = std::chrono::steady_clock::now();
-    partition->Update();
-    out.secondsPartition = seconds(start);
-    if (!stageMessages.errors.empty())
-      return failed("partition");
-
+    if (!run(partition, "partition", out.secondsPartition))
+      return false;
     vtkNew<vtkHTHarmonicForms> forms;
-    stageMessages.watch(forms);
-    if (options.progress)
-      options.progress->watch(forms, "harmonic forms");
     forms->SetInputConnection(partition->GetOutputPort(0));
-    start = std::chrono::steady_clock::now();
-    forms->Update();
-    out.secondsForms = seconds(start);
-    if (!stageMessages.errors.empty())
-      return failed("harmonic forms");
-
+    if (!run(forms, "harmonic forms", out.secondsForms))
+      return false;
     vtkNew<vtkHTCuboidMap> cuboid;
-    stageMessages.watch(cuboid);
-    if (options.progress)
-      options.progress->watch(cuboid, "cuboid map");
     cuboid->SetInputConnection(forms->GetOutputPort());
     cuboid->SetEnforceBijectivity(options.enforceBijectivity);
-    start = std::chrono::steady_clock::now();
-    cuboid->Update();
-    out.secondsCuboid = seconds(start);
-    if (!stageMessages.errors.empty())
-      return failed("cuboid map");
-
+    if (!run(cuboid, "cuboid map", out.secondsCuboid))
+      return false;
     out.volume = vtkUnstructuredGrid::SafeDownCast(cuboid->GetOutputDataObject(0));
     out.cuboid = vtkUnstructuredGrid::SafeDownCast(cuboid->GetOutputDataObject(1));
     out.patches = vtkPolyData::SafeDownCast(partition->GetOutputDataObject(1));

@@ -38,12 +38,11 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
 {
   const auto start = std::chrono::steady_clock::now();
   report = {};
-  // The figures of a map, before or after.
-  // Seconds since t, for the report's per-stage timings.
+  // Seconds since t, for the report's per-step timings.
   const auto since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
-  auto stageStart = start;
+  // The figures of a map, before or after.
   const auto record = [&](const MapQuality& q, const Points& map, int& inverted, int& flat,
                         double& meanMips, double& maxMips, double& minJacobian, int& outside) {
     inverted = q.inverted;
@@ -59,7 +58,7 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   if (!reportProgress(progress, 0.0, "bijectivity: boundary"))
     return Status::failure("cancelled");
   Points x = parameter;
-  stageStart = std::chrono::steady_clock::now();
+  auto stageStart = std::chrono::steady_clock::now();
   Status ok = embedBoundaryBijectively(mesh, masks, scales, x, report.boundary);
   report.boundarySeconds = since(stageStart);
   if (!ok)
@@ -106,8 +105,8 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   };
   LocalUntangleOptions local = options.local;
   local.box = scales;
-  // Every local untangling, its seconds summed in the report.
-  // The first call untangles nearly everything; the later ones (restarts, after the
+  // Every local untangling, its seconds summed in the report. The first call untangles
+  // nearly everything; the later ones (restarts, after the
   // clusters and the flips) start from a few stuck tets, where growing rings of moving
   // vertices costs most of their time and changed no count on the real meshes.
   LocalUntangleOptions later = local;

@@ -46,7 +46,7 @@ struct BijectivityReport
   BoundaryEmbeddingReport boundary;
   LocalUntangleReport local; // vertex by vertex (both rounds)
   UntangleReport interior;   // the elliptic untangling, when it ran
-  double boundarySeconds = 0; // step 1, the boundary embedding
+  double boundarySeconds = 0; // the boundary embedding (decisions section 17, step 2)
   double followSeconds = 0;   // the interior following the boundary (three solves)
   double localSeconds = 0;    // every round of single moves
   double clusterSeconds = 0;

@@ -629,8 +629,23 @@ Status untangleClusters(const TetMesh& source, const std::vector<unsigned char>&
       // while elsewhere it is the better one (Marquardt's alone left spot 4 and max-planck
       // 2 tets). The scaled one runs where the isotropic one leaves the region tangled,
       // and the region keeps the better result.
+      // The region's rows of x, saved and put back: the steps are tried on x itself, so no
+      // step copies the whole map (27 MB at 1M vertices).
+      const auto rows = [&]() {
+        Eigen::MatrixX3d r(vertices.size(), 3);
+        for (size_t q = 0; q < vertices.size(); ++q)
+          r.row(Eigen::Index(q)) = x.row(vertices[q]);
+        return r;
+      };
+      const auto setRows = [&](const Eigen::MatrixX3d& r) {
+        for (size_t q = 0; q < vertices.size(); ++q)
+          x.row(vertices[q]) = r.row(Eigen::Index(q));
+      };
+      const Eigen::MatrixX3d original = rows();
+      // From the original rows; returns the region's rows at the end (x keeps them).
       const auto levenbergMarquardt = [&](bool scaled) {
-        Points y = x;
+        setRows(original);
+        Points& y = x;
         double q0 = penalty(y), mu = 1e-3, checkpoint = q0;
         Eigen::VectorXd g(variables), curvature(variables);
         for (int iteration = 0; iteration < options.iterations && q0 > 0; ++iteration)
@@ -686,50 +701,46 @@ Status untangleClusters(const TetMesh& source, const std::vector<unsigned char>&
             const Eigen::VectorXd step = -solver.solve(g);
             if (!step.allFinite())
               continue;
-            Points z = y;
+            const Eigen::MatrixX3d before = rows();
             for (int i : vertices)
               for (int k = 0; k < 3; ++k)
               {
                 const int v = variableOf[size_t(i) * 3 + size_t(k)];
                 if (v >= 0) // the walls are hard: the step is projected into the cuboid
-                  z(i, k) = options.box[k] > 0 ? std::clamp(z(i, k) + step[v], 0.0, options.box[k])
-                                               : z(i, k) + step[v];
+                  y(i, k) = options.box[k] > 0 ? std::clamp(y(i, k) + step[v], 0.0, options.box[k])
+                                               : y(i, k) + step[v];
               }
-            const double q1 = penalty(z);
+            const double q1 = penalty(y);
             if (q1 < q0)
             {
               improved = q0 - q1 > 1e-14 * q0;
-              y = std::move(z);
               q0 = q1;
               mu = std::max(mu / 100, 1e-9);
             }
+            else
+              setRows(before);
           }
           ++report.iterations;
           if (!improved)
             break;
         }
-        return y;
+        return rows();
       };
-      const auto tangled = [&](const Points& y) {
+      const auto tangled = [&]() { // in x
         int count = 0;
         for (int t : tets)
-        {
-          const auto& tet = source.tets.row(t);
-          count += orientation3d(&y(tet[0], 0), &y(tet[1], 0), &y(tet[2], 0), &y(tet[3], 0)) <= 0;
-        }
+          count += !positive(t);
         return count;
       };
-      Points y = levenbergMarquardt(false);
-      if (tangled(y) > 0)
+      const Eigen::MatrixX3d isotropic = levenbergMarquardt(false);
+      if (const int left = tangled(); left > 0)
       {
-        Points z = levenbergMarquardt(true);
-        if (tangled(z) < tangled(y))
-          y = std::move(z);
+        levenbergMarquardt(true);
+        if (tangled() >= left)
+          setRows(isotropic);
       }
-      // Kept when the region has fewer tangled tets (exact predicate) and stays in the box.
-      Points kept = x;
-      for (int i : vertices)
-        x.row(i) = y.row(i);
+      // Kept when the region has fewer tangled tets (exact predicate) and stays in the box;
+      // x holds the result's rows now.
       int badAfter = 0;
       for (int t : tets)
         badAfter += !positive(t);
@@ -749,7 +760,7 @@ Status untangleClusters(const TetMesh& source, const std::vector<unsigned char>&
         }
       }
       else
-        x = std::move(kept);
+        setRows(original);
     }
   }
   report.badAfter = 0;
