@@ -121,10 +121,7 @@ int benchCommand(int argc, char** argv)
     samples.add("forms_filter", result.secondsForms);
     samples.add("cuboid_filter", result.secondsCuboid);
     samples.add("bijectivity_repair", field(result.volume, "RepairSeconds"));
-    // Where the principal frame's repaired map still folded: the frame search's whole
-    // run (the stages above are then those of the searched frame; its partition stage
-    // holds the search's own candidates).
-    samples.add("frame_fallback", result.fallback.seconds);
+    samples.add("map_optimization", field(result.volume, "OptimizationSeconds"));
     last = result;
   }
 
@@ -190,9 +187,14 @@ int benchCommand(int argc, char** argv)
   json.value("inverted_tetrahedra", (long long)field(last.volume, "InvertedTetrahedra"));
   json.value("inverted_before_repair", (long long)field(last.volume, "InvertedBeforeRepair"));
   json.value("outside_cuboid", (long long)field(last.volume, "OutsideCuboid"));
-  json.value("frame_fallback_used", last.fallback.used);
-  json.value("principal_frame_inverted", (long long)(last.fallback.tried
-      ? last.fallback.principalInverted : field(last.volume, "InvertedTetrahedra")));
+  json.value("numerically_flat", (long long)field(last.volume, "NumericallyFlat"));
+  json.value("mips_mean", field(last.volume, "MIPSMean"));
+  json.value("mips_p99", field(last.volume, "MIPSP99"));
+  json.value("mips_max", field(last.volume, "MIPSMax"));
+  json.value("volume_ratio_min", field(last.volume, "VolumeRatioMin"));
+  json.value("mips_p99_harmonic", field(last.volume, "MIPSP99Harmonic"));
+  json.value("volume_ratio_min_harmonic", field(last.volume, "VolumeRatioMinHarmonic"));
+  json.value("bijective", field(last.volume, "Bijective") != 0);
   json.value("structure_vertices", structureVertices);
   json.value("peak_rss_mb", peakResidentMegabytes());
   json.beginObject("seconds");

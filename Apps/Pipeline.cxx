@@ -173,40 +173,6 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
     return false;
   result.secondsTetrahedralize = secondsTetrahedralize;
 
-  // Frame = auto: the principal frame first; where the repair leaves it folded, the frame
-  // search (decisions section 24), and the better of the two maps is kept.
-  const auto badness = [](const ParameterizeResult& r) {
-    vtkFieldData* f = r.volume->GetFieldData();
-    return field(f, "InvertedTetrahedra") + field(f, "OutsideCuboid");
-  };
-  const int PrincipalAxes = 0, Search = 3;
-  if (options.frameFallback && options.frame == PrincipalAxes && options.enforceBijectivity &&
-    !options.labels && badness(result) > 0)
-  {
-    const auto start = std::chrono::steady_clock::now();
-    ParameterizeResult searched;
-    std::string searchError;
-    result.fallback.tried = true;
-    result.fallback.principalInverted = field(result.volume->GetFieldData(), "InvertedTetrahedra");
-    result.fallback.principalOutside = field(result.volume->GetFieldData(), "OutsideCuboid");
-    if (options.progress)
-      options.progress->show("frame search", 0.0,
-        "the principal frame left " + std::to_string((long long)result.fallback.principalInverted) +
-          " inverted tets");
-    if (!mapInFrame(Search, searched, searchError))
-      result.fallback.error = searchError; // the principal frame's map stands
-    else if (badness(searched) < badness(result))
-    {
-      searched.secondsTetrahedralize = secondsTetrahedralize;
-      searched.fallback = result.fallback;
-      result = searched;
-      result.fallback.used = true;
-    }
-    result.fallback.seconds = seconds(start);
-    if (!result.fallback.used)
-      result.warnings.push_back("the frame search was tried too and did no better" +
-        (result.fallback.error.empty() ? std::string() : " (" + result.fallback.error + ")"));
-  }
   result.warnings.insert(result.warnings.begin(), messages.warnings.begin(), messages.warnings.end());
   return true;
 }
@@ -248,6 +214,24 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("repair_applied", field(f, "RepairApplied") != 0);
   json.value("repair_kept", field(f, "RepairKept") != 0);
   json.value("bijective", field(f, "Bijective") != 0);
+  json.value("map", fieldText(f, "MapKind"));
+  json.value("numerically_flat", (long long)field(f, "NumericallyFlat"));
+  json.value("flat_threshold", field(f, "FlatThreshold"));
+  // Distortion as ../shared/measure/check_distortion.py counts it (MapQuality.h): of the
+  // map written, and of the harmonic map before the optimization.
+  const auto distortion = [&](const char* name, const std::string& suffix) {
+    json.beginObject(name);
+    json.value("mips_mean", field(f, ("MIPSMean" + suffix).c_str()));
+    json.value("mips_p99", field(f, ("MIPSP99" + suffix).c_str()));
+    json.value("mips_max", field(f, ("MIPSMax" + suffix).c_str()));
+    json.value("volume_ratio_min", field(f, ("VolumeRatioMin" + suffix).c_str()));
+    json.value("volume_ratio_p001", field(f, ("VolumeRatioP001" + suffix).c_str()));
+    json.value("numerically_flat", (long long)field(f, ("NumericallyFlat" + suffix).c_str()));
+    json.endObject();
+  };
+  distortion("distortion", "");
+  distortion("distortion_harmonic", "Harmonic");
+  json.value("optimization_iterations", (long long)field(f, "OptimizationIterations"));
   json.value("outside_cuboid_before_repair", (long long)field(f, "OutsideBeforeRepair"));
   json.value("outside_cuboid", (long long)field(f, "OutsideCuboid"));
   json.value("folded_boundary_before_repair", (long long)field(f, "FoldedBoundaryBeforeRepair"));
@@ -326,15 +310,6 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("self_intersections_left", (long long)field(f, "SelfIntersectionsLeft"));
   json.value("repair_hausdorff_distance", field(f, "RepairHausdorffDistance"));
   json.value("dropped_components", (long long)field(f, "DroppedComponents"));
-  json.beginObject("frame_fallback");
-  json.value("tried", result.fallback.tried);
-  json.value("used", result.fallback.used);
-  json.value("principal_inverted", (long long)result.fallback.principalInverted);
-  json.value("principal_outside_cuboid", (long long)result.fallback.principalOutside);
-  if (!result.fallback.error.empty())
-    json.value("error", result.fallback.error);
-  json.value("seconds", result.fallback.seconds);
-  json.endObject();
   json.beginObject("timings_s");
   json.value("tetrahedralize", result.secondsTetrahedralize);
   json.value("partition", result.secondsPartition);
@@ -353,6 +328,7 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("repair_local", field(f, "RepairLocalSeconds"));
   json.value("repair_clusters", field(f, "RepairClusterSeconds"));
   json.value("repair_flips", field(f, "RepairFlipSeconds"));
+  json.value("repair_optimize", field(f, "OptimizationSeconds"));
   json.value("cuboid_stage", result.secondsCuboid);
   json.value("total", totalSeconds);
   json.endObject();

@@ -22,13 +22,9 @@ struct ParameterizeOptions
   bool checkSelfIntersections = true;
   bool repairSelfIntersections = false;
   double tetgenTimeLimit = 0;           // seconds, 0: none
-  bool enforceBijectivity = true;       // repair the folds of the harmonic map (Bijectivity.h)
+  bool enforceBijectivity = true;       // optimize the harmonic map (--map optimized, Bijectivity.h)
   bool splitFlatElements = true;        // split tets flat by construction before solving
   int frame = 0;                        // vtkHTBoundaryPartition::Frames
-  // With the principal frame (0): where the repair leaves the map folded or outside the
-  // cuboid, the partition is redone with the frame search (Frames::Search) and the better
-  // map is kept (the CLI's --frame auto, its default).
-  bool frameFallback = true;
   double frameRotation[3] = { 0, 0, 0 }; // degrees (ParaView's Transform Rotate), frame 2 only
   vtkSmartPointer<vtkPolyData> labels;  // a surface with a PatchId cell array, or null
   vtkSmartPointer<vtkPolyData> lockedLabels; // a surface with a LockedPatchId cell array
@@ -43,13 +39,6 @@ struct ParameterizeResult
   vtkSmartPointer<vtkPolyData> patches;         // boundary with PatchId
   double secondsTetrahedralize = 0, secondsPartition = 0, secondsForms = 0, secondsCuboid = 0;
   std::vector<std::string> warnings;
-  struct Fallback
-  {
-    bool tried = false, used = false; // the frame search ran / its map replaced the principal one
-    double principalInverted = 0, principalOutside = 0; // the principal frame's map, repaired
-    std::string error;                // the search failed: the principal map stands
-    double seconds = 0;               // the whole search run (partitions, solves, repairs)
-  } fallback;
 };
 
 // Returns false with error set to the first failing stage's message. A .vtu input that

@@ -37,11 +37,11 @@ const char* const kUsage =
   "commands:\n"
   "  parameterize --input SURFACE --output DIR [--target-vertices N] [--max-volume V]\n"
   "               [--radius-edge R] [--min-dihedral DEG] [--no-preserve-surface]\n"
-  "               [--frame auto|principal|world|rotation|search] [--frame-rotation X,Y,Z]\n"
+  "               [--frame principal|world|rotation|search] [--frame-rotation X,Y,Z]\n"
   "               [--patches FILE | --locked-patches FILE] [--largest-component]\n"
   "               [--repair-self-intersections]\n"
   "               [--no-self-intersection-check] [--tetgen-time-limit SECONDS]\n"
-  "               [--no-bijectivity-repair] [--no-flat-split]\n"
+  "               [--map optimized|harmonic] [--no-flat-split]\n"
   "      Tetrahedralizes a closed genus-0 surface (.obj .stl .ply .vtp .vtk, or a .vtu of\n"
   "      tetrahedra), partitions its boundary into six patches and computes the cuboid\n"
   "      map. Writes DIR/volume.vtu, DIR/cuboid.vtu, DIR/patches.vtp and DIR/report.json.\n"
@@ -51,10 +51,10 @@ const char* const kUsage =
   "      Transform filter (Rz Rx Ry); given alone it implies --frame rotation. search:\n"
   "      the principal axes and 11 turns of them, each partitioned and solved, and the\n"
   "      one whose map the repair leaves with the fewest inverted tets wins (about 13\n"
-  "      solves; for shapes whose principal frame folds, e.g. CAD parts). auto (the\n"
-  "      default): the principal axes, and the search only where their repaired map\n"
-  "      still folds or leaves the cuboid; the better map is kept (report.json:\n"
-  "      frame_fallback).\n"
+  "      solves; an explicit choice: it changes the layout). Default: principal.\n"
+  "      --map: optimized (the default) makes the harmonic map one to one and removes\n"
+  "      its squeeze by a foldover-free optimization in the layout given; harmonic\n"
+  "      keeps the paper's map as solved (--no-bijectivity-repair is the same).\n"
   "      --patches FILE: user labels, a .txt with one label 0..5 per input triangle\n"
   "      (front back left right top bottom) or a surface file with a PatchId cell array.\n"
   "      --locked-patches FILE: labels the automatic partition must keep, a .txt with one\n"
@@ -199,7 +199,7 @@ bool parseAngles(const std::string& text, double angles[3])
 int parameterizeCommand(int argc, char** argv)
 {
   CommandLine args({ "input", "output", "target-vertices", "max-volume", "radius-edge", "min-dihedral", "frame", "patches",
-                     "tetgen-time-limit", "frame-rotation", "locked-patches" },
+                     "tetgen-time-limit", "frame-rotation", "locked-patches", "map" },
     { "no-preserve-surface", "largest-component", "repair-self-intersections",
       "no-self-intersection-check", "enforce-bijectivity", "no-bijectivity-repair", "no-flat-split" });
   std::string error;
@@ -222,18 +222,24 @@ int parameterizeCommand(int argc, char** argv)
   options.repairSelfIntersections = args.has("repair-self-intersections");
   options.checkSelfIntersections = !args.has("no-self-intersection-check");
   // --enforce-bijectivity (the default now) is still accepted.
-  options.enforceBijectivity = !args.has("no-bijectivity-repair");
+  const std::string mapKind = args.text("map", args.has("no-bijectivity-repair") ? "harmonic" : "optimized");
+  if (mapKind != "optimized" && mapKind != "harmonic")
+    return fail("--map must be 'optimized' or 'harmonic'");
+  if (mapKind == "optimized" && args.has("no-bijectivity-repair"))
+    return fail("--no-bijectivity-repair is --map harmonic; it cannot go with --map optimized");
+  options.enforceBijectivity = mapKind == "optimized";
   options.splitFlatElements = !args.has("no-flat-split");
   if (options.targetVertices < 0 || options.targetVertices > 100000000)
     return fail("--target-vertices must be between 0 and 100000000");
   options.preserveSurface = !args.has("no-preserve-surface");
   const std::string frame =
-    args.text("frame", args.has("frame-rotation") ? "rotation" : "auto");
-  if (frame != "auto" && frame != "principal" && frame != "world" && frame != "rotation" &&
-    frame != "search")
-    return fail("--frame must be 'auto', 'principal', 'world', 'rotation' or 'search'");
+    args.text("frame", args.has("frame-rotation") ? "rotation" : "principal");
+  if (frame == "auto")
+    return fail("--frame auto is gone: the map is made one to one in the frame given "
+                "(principal by default); --frame search is the explicit search");
+  if (frame != "principal" && frame != "world" && frame != "rotation" && frame != "search")
+    return fail("--frame must be 'principal', 'world', 'rotation' or 'search'");
   options.frame = frame == "world" ? 1 : frame == "rotation" ? 2 : frame == "search" ? 3 : 0;
-  options.frameFallback = frame == "auto";
   if (frame == "rotation" && !args.has("frame-rotation"))
     return fail("--frame rotation needs --frame-rotation X,Y,Z (degrees)");
   if (frame != "rotation" && args.has("frame-rotation"))

@@ -1,5 +1,6 @@
 #include "Bijectivity.h"
 
+#include "BoundarySurface.h"
 #include "CotangentStiffness.h"
 #include "HarmonicSolve.h"
 #include "TetFlips.h"
@@ -46,13 +47,14 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   const auto record = [&](const MapQuality& q, const Points& map, int& inverted, int& flat,
                         double& meanMips, double& maxMips, double& minJacobian, int& outside) {
     inverted = q.inverted;
-    flat = q.flatImage - q.flatByConstruction;
+    flat = q.flatImage - q.flatByConstruction + q.numericallyFlat;
     meanMips = q.meanMips;
     maxMips = q.maxMips;
     minJacobian = q.minJacobian;
     outside = countOutsideCuboid(map, scales);
   };
-  record(measureMapQuality(mesh, parameter, &masks), parameter, report.invertedBefore,
+  report.qualityBefore = measureMapQuality(mesh, parameter, &masks);
+  record(report.qualityBefore, parameter, report.invertedBefore,
     report.flatBefore, report.meanMipsBefore, report.maxMipsBefore, report.minJacobianBefore,
     report.outsideBefore);
   if (!reportProgress(progress, 0.0, "bijectivity: boundary"))
@@ -103,6 +105,61 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
       return reportProgress(progress, from + (to - from) * fraction, name);
     });
   };
+  const Tets originalTets = mesh.tets;
+  if (options.optimize)
+  {
+    // One foldover-free optimization of the whole map, boundary sliding (MapOptimization.h).
+    const BoundarySurface boundary = extractBoundary(mesh);
+    const Triangles& triangles = boundary.surface.triangles;
+    std::vector<int> patchOfTriangle(size_t(triangles.rows()), -1);
+    for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+    {
+      const unsigned common =
+        masks[size_t(triangles(f, 0))] & masks[size_t(triangles(f, 1))] & masks[size_t(triangles(f, 2))];
+      for (int p = 0; p < PatchCount; ++p)
+        if (common == (1u << p))
+          patchOfTriangle[size_t(f)] = p;
+    }
+    stageStart = std::chrono::steady_clock::now();
+    ok = optimizeMap(mesh, masks, scales, triangles, patchOfTriangle, x, report.optimization,
+      options.optimization, stage(0.1, 0.8));
+    report.optimizeSeconds = since(stageStart);
+    if (!ok)
+      return ok;
+    // Where no positions of these vertices untangle a tet, the connectivity changes:
+    // topological flips valid in both spaces (TetFlips.h), then the optimization again
+    // on the flipped mesh (same vertices, same boundary).
+    for (int round = 0; round < options.flipRounds && report.optimization.nonPositiveAfter > 0; ++round)
+    {
+      FlipReport flips;
+      ok = flipToUntangle(mesh, x, masks, flips, options.flips);
+      if (!ok)
+      {
+        mesh.tets = originalTets;
+        return ok;
+      }
+      report.flips += flips.flips();
+      report.flipSeconds += flips.seconds;
+      if (flips.flips() == 0)
+        break;
+      MapOptimizationReport again;
+      stageStart = std::chrono::steady_clock::now();
+      ok = optimizeMap(mesh, masks, scales, triangles, patchOfTriangle, x, again,
+        options.optimization, stage(0.8 + 0.1 * round, 0.9 + 0.1 * round));
+      report.optimizeSeconds += since(stageStart);
+      if (!ok)
+      {
+        mesh.tets = originalTets;
+        return ok;
+      }
+      report.optimization.iterations += again.iterations;
+      report.optimization.nonPositiveAfter = again.nonPositiveAfter;
+      report.optimization.energyAfter = again.energyAfter;
+      report.optimization.minJacobianAfter = again.minJacobianAfter;
+    }
+  }
+  else
+  {
   LocalUntangleOptions local = options.local;
   local.box = scales;
   // Every local untangling, its seconds summed in the report. The first call untangles
@@ -178,7 +235,6 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   }
   // What no position fixes (an order around a cuboid edge line that two fans see
   // oppositely): the mesh is flipped where that helps in both spaces, then the moves again.
-  const Tets originalTets = mesh.tets;
   for (int round = 0; round < options.flipRounds && report.local.badAfter > 0; ++round)
   {
     FlipReport flips;
@@ -224,18 +280,24 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
     report.local.badAfter = again.badAfter;
     report.local.unmovable = again.unmovable;
   }
+  }
   // The boundary slid: its folds are counted again on the final positions.
   report.boundary.foldedAfter = countFoldedBoundaryTriangles(mesh, masks, x);
   // Kept only when it is better: fewer inverted tets plus vertices outside the cuboid.
   const MapQuality repaired = measureMapQuality(mesh, x, &masks);
-  report.kept = repaired.inverted + countOutsideCuboid(x, scales) <
-    report.invertedBefore + report.outsideBefore;
+  const int badBefore = report.invertedBefore + report.flatBefore + report.outsideBefore;
+  const int badAfter = repaired.inverted + repaired.flatImage - repaired.flatByConstruction +
+    repaired.numericallyFlat + countOutsideCuboid(x, scales);
+  report.kept = badAfter < badBefore ||
+    (badAfter == badBefore && options.optimize &&
+      report.optimization.energyAfter < report.optimization.energyBefore);
   if (report.kept)
     parameter = x;
   else
     mesh.tets = originalTets; // the input's map on the input's mesh
   report.tetsChanged = report.kept && report.flips > 0;
-  record(report.kept ? repaired : measureMapQuality(mesh, parameter, &masks), parameter,
+  report.qualityAfter = report.kept ? repaired : measureMapQuality(mesh, parameter, &masks);
+  record(report.qualityAfter, parameter,
     report.invertedAfter, report.flatAfter, report.meanMipsAfter, report.maxMipsAfter,
     report.minJacobianAfter, report.outsideAfter);
   report.bijective = report.invertedAfter == 0 && report.flatAfter == 0 && report.outsideAfter == 0;

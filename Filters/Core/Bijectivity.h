@@ -10,6 +10,7 @@
 
 #include "BoundaryEmbedding.h"
 #include "LocalUntangle.h"
+#include "MapOptimization.h"
 #include "MapQuality.h"
 #include "TetFlips.h"
 #include "Untangle.h"
@@ -18,6 +19,10 @@ namespace ht
 {
 struct BijectivityOptions
 {
+  // After the boundary embedding, the whole map is optimized (MapOptimization.h) in place
+  // of the single moves, clusters and flips below.
+  bool optimize = true;
+  MapOptimizationOptions optimization;
   bool followBoundary = true; // move the interior with the boundary's changes (harmonically)
   // In the local untangling, boundary vertices slide in their faces (one on a cuboid
   // edge slides along it; corners stay); off: the boundary embedding is final.
@@ -46,6 +51,9 @@ struct BijectivityReport
   BoundaryEmbeddingReport boundary;
   LocalUntangleReport local; // vertex by vertex (both rounds)
   UntangleReport interior;   // the elliptic untangling, when it ran
+  MapOptimizationReport optimization; // when options.optimize
+  double optimizeSeconds = 0;
+  MapQuality qualityBefore, qualityAfter; // the input map's and the result's
   double boundarySeconds = 0; // the boundary embedding (decisions section 17, step 2)
   double followSeconds = 0;   // the interior following the boundary (three solves)
   double localSeconds = 0;    // every round of single moves
@@ -55,11 +63,13 @@ struct BijectivityReport
   double flipSeconds = 0;
   bool tetsChanged = false;   // the repaired map lives on flipped tets: mesh.tets changed
   int invertedBefore = 0, invertedAfter = 0; // exact predicate; flat-by-construction excluded
-  int flatBefore = 0, flatAfter = 0;
+  int flatBefore = 0, flatAfter = 0; // exactly flat, or positive below MapQuality::flatThreshold
   int outsideBefore = 0, outsideAfter = 0;   // vertices outside the closed cuboid
   double meanMipsBefore = 0, meanMipsAfter = 0, maxMipsBefore = 0, maxMipsAfter = 0;
   double minJacobianBefore = 0, minJacobianAfter = 0;
-  bool kept = false;      // the repaired map had fewer inverted + outside: it replaced the input
+  // The repaired map replaced the input: it had fewer inverted, flat and outside, or as
+  // many and a lower optimization energy.
+  bool kept = false;
   bool bijective = false; // invertedAfter == 0 && flatAfter == 0 && outsideAfter == 0
   double seconds = 0;
 };

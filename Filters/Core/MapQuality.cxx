@@ -14,6 +14,69 @@
 
 namespace ht
 {
+namespace
+{
+// The value below which a fraction p of the values lie (linear interpolation between
+// order statistics, as numpy.percentile).
+double percentile(std::vector<double> values, double p)
+{
+  if (values.empty())
+    return 0;
+  const double position = p * double(values.size() - 1);
+  const size_t below = size_t(std::floor(position));
+  std::nth_element(values.begin(), values.begin() + below, values.end());
+  const double low = values[below];
+  if (below + 1 >= values.size())
+    return low;
+  const double high = *std::min_element(values.begin() + below + 1, values.end());
+  return low + (position - double(below)) * (high - low);
+}
+
+void measureDistortion(MapQuality& q, const std::vector<double>& dets,
+  const std::vector<double>& sourceVolumes, const std::vector<double>& mips,
+  const std::vector<char>& positive, const MapQualityArrays& arrays)
+{
+  const size_t nt = dets.size();
+  double sourceTotal = 0, imageTotal = 0, largest = 0;
+  for (size_t t = 0; t < nt; ++t)
+  {
+    sourceTotal += sourceVolumes[t];
+    imageTotal += dets[t] * sourceVolumes[t];
+    largest = std::max(largest, std::abs(dets[t] * sourceVolumes[t]));
+  }
+  const double meanRatio = sourceTotal > 0 ? imageTotal / sourceTotal : 0;
+  if (arrays.mips)
+    arrays.mips->setZero(Eigen::Index(nt));
+  if (arrays.volumeRatio)
+    arrays.volumeRatio->setZero(Eigen::Index(nt));
+  std::vector<double> positiveMips, ratios;
+  double weighted = 0, weight = 0;
+  for (size_t t = 0; t < nt; ++t)
+  {
+    const double ratio = meanRatio > 0 ? dets[t] / meanRatio : 0;
+    if (arrays.volumeRatio)
+      (*arrays.volumeRatio)[Eigen::Index(t)] = ratio;
+    if (!positive[t])
+      continue;
+    if (dets[t] * sourceVolumes[t] <= q.flatThreshold * largest)
+      ++q.numericallyFlat;
+    if (arrays.mips)
+      (*arrays.mips)[Eigen::Index(t)] = mips[t];
+    positiveMips.push_back(mips[t]);
+    ratios.push_back(ratio);
+    weighted += mips[t] * sourceVolumes[t];
+    weight += sourceVolumes[t];
+  }
+  if (positiveMips.empty())
+    return;
+  q.mipsMean = weight > 0 ? weighted / weight : 0;
+  q.mipsMax = *std::max_element(positiveMips.begin(), positiveMips.end());
+  q.mipsP99 = percentile(std::move(positiveMips), 0.99);
+  q.volumeRatioMin = *std::min_element(ratios.begin(), ratios.end());
+  q.volumeRatioP001 = percentile(std::move(ratios), 0.001);
+}
+}
+
 int orientation3d(const double* a, const double* b, const double* c, const double* d)
 {
   static std::once_flag initialized;
@@ -29,6 +92,17 @@ MapQuality measureMapQuality(const TetMesh& source, const Points& image,
   const std::vector<unsigned char>* patchMasks, std::vector<signed char>* orientation,
   Eigen::VectorXd* jacobian)
 {
+  MapQualityArrays arrays;
+  arrays.orientation = orientation;
+  arrays.jacobian = jacobian;
+  return measureMapQuality(source, image, patchMasks, arrays);
+}
+
+MapQuality measureMapQuality(const TetMesh& source, const Points& image,
+  const std::vector<unsigned char>* patchMasks, const MapQualityArrays& arrays)
+{
+  std::vector<signed char>* orientation = arrays.orientation;
+  Eigen::VectorXd* jacobian = arrays.jacobian;
   MapQuality q;
   const Eigen::Index nt = source.tets.rows();
   q.tets = int(nt);
@@ -48,7 +122,8 @@ MapQuality measureMapQuality(const TetMesh& source, const Points& image,
   };
   const int64_t block = 16384;
   std::vector<Partial> partial(size_t(parallelBlocks(nt, block)));
-  std::vector<double> dets(size_t(nt), 0.0);
+  std::vector<double> dets(size_t(nt), 0.0), sourceVolumes(size_t(nt), 0.0), mipsOf(size_t(nt), 0.0);
+  std::vector<char> positiveTet(size_t(nt), 0);
   parallelForBlocks(nt, block, [&](int64_t b, int64_t begin, int64_t end) {
     Partial& r = partial[size_t(b)];
     for (int64_t t = begin; t < end; ++t)
@@ -86,6 +161,7 @@ MapQuality measureMapQuality(const TetMesh& source, const Points& image,
       const Eigen::Matrix3d J = p * x.inverse();
       const double det = J.determinant();
       dets[size_t(t)] = det;
+      sourceVolumes[size_t(t)] = volume;
       if (jacobian)
         (*jacobian)[t] = det;
       r.minJ = std::min(r.minJ, det);
@@ -98,6 +174,8 @@ MapQuality measureMapQuality(const TetMesh& source, const Points& image,
         r.maxM = std::max(r.maxM, mips);
         r.sumM += mips;
         ++r.positive;
+        mipsOf[size_t(t)] = mips / 3.0;
+        positiveTet[size_t(t)] = 1;
       }
     }
   });
@@ -133,6 +211,7 @@ MapQuality measureMapQuality(const TetMesh& source, const Points& image,
         const double r = det / q.meanJacobian;
         q.maxVolumeDistortion = std::max(q.maxVolumeDistortion, std::max(r, 1.0 / r));
       }
+  measureDistortion(q, dets, sourceVolumes, mipsOf, positiveTet, arrays);
   return q;
 }
 }

@@ -19,6 +19,26 @@ struct MapQuality
   double meanJacobian = 0;    // volume-weighted mean of det(J)
   double minMips = 0, meanMips = 0, maxMips = 0; // |J|_F^2 / det(J)^(2/3), ideal 3; positive tets only
   double maxVolumeDistortion = 0; // max of max(det J, 1/det J) after normalizing mean det J to 1
+  // Distortion as ../shared/measure/check_distortion.py counts it, over the tets of
+  // positive image volume: MIPS = |J|_F^2 / (3 det J^(2/3)), 1 for a similarity (mean
+  // weighted by source volume, 99th percentile over tets, max); volume ratio = det J /
+  // (total image volume / total source volume), 1 for a volume-preserving map.
+  double mipsMean = 0, mipsP99 = 0, mipsMax = 0;
+  double volumeRatioMin = 0, volumeRatioP001 = 0; // min and 0.1th percentile
+  // Positive tets whose image volume is at most flatThreshold times the largest image
+  // volume: numerically flat (point location and interpolation are meaningless there).
+  int numericallyFlat = 0;
+  double flatThreshold = 1e-14;
+  int nonInjective() const { return inverted + flatImage + numericallyFlat; }
+};
+
+// Optional per-tet outputs of measureMapQuality, each #T when given.
+struct MapQualityArrays
+{
+  std::vector<signed char>* orientation = nullptr; // +1, 0, -1 relative to the source tet
+  Eigen::VectorXd* jacobian = nullptr;             // signed det J
+  Eigen::VectorXd* mips = nullptr;                 // as mipsMean; 0 where not positive
+  Eigen::VectorXd* volumeRatio = nullptr;          // as volumeRatioMin (signed)
 };
 
 // Per-tet outputs are optional: orientation (#T: +1, 0, -1 relative to the source tet),
@@ -26,6 +46,8 @@ struct MapQuality
 MapQuality measureMapQuality(const TetMesh& source, const Points& image,
   const std::vector<unsigned char>* patchMasks = nullptr,
   std::vector<signed char>* orientation = nullptr, Eigen::VectorXd* jacobian = nullptr);
+MapQuality measureMapQuality(const TetMesh& source, const Points& image,
+  const std::vector<unsigned char>* patchMasks, const MapQualityArrays& arrays);
 
 // Robust sign of the volume of (a,b,c,d): +1 when (b-a).((c-a)x(d-a)) > 0, exact
 // (Shewchuk's adaptive predicate, as used inside TetGen).

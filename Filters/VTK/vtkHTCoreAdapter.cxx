@@ -176,6 +176,16 @@ void addCellArray(vtkPointSet* data, const char* name, const ht::Points& values)
   data->GetCellData()->AddArray(vectorArray(name, values));
 }
 
+void addCellArray(vtkPointSet* data, const char* name, const Eigen::VectorXd& values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfTuples(vtkIdType(values.size()));
+  for (vtkIdType i = 0; i < vtkIdType(values.size()); ++i)
+    array->SetValue(i, values[i]);
+  data->GetCellData()->AddArray(array);
+}
+
 void addFormGradients(vtkPointSet* data, const ht::TetMesh& mesh, const Eigen::VectorXd& u,
   const Eigen::VectorXd& v, const Eigen::VectorXd& w)
 {

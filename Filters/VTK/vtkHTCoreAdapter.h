@@ -37,6 +37,7 @@ std::vector<double> pointValues(vtkPointSet* data, const char* name);
 void addPointArray(vtkPointSet* data, const char* name, const double* values, vtkIdType count);
 void addPointArray(vtkPointSet* data, const char* name, const ht::Points& values);
 void addCellArray(vtkPointSet* data, const char* name, const ht::Points& values);
+void addCellArray(vtkPointSet* data, const char* name, const Eigen::VectorXd& values); // one component
 // The cell arrays FormU, FormV, FormW: the gradients of the potentials u, v, w on each tet.
 void addFormGradients(vtkPointSet* data, const ht::TetMesh& mesh, const Eigen::VectorXd& u,
   const Eigen::VectorXd& v, const Eigen::VectorXd& w);

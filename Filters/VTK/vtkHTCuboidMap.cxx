@@ -74,11 +74,16 @@ int vtkHTCuboidMap::RequestData(
     vtkErrorMacro(<< "Cuboid map: " << ok.message);
     return 0;
   }
-  const ht::MapQuality before = map.quality;
+  // The harmonic map's own distortion, per tet, before the optimization changes it.
+  Eigen::VectorXd harmonicMips, harmonicRatio;
+  ht::MapQualityArrays harmonicArrays;
+  harmonicArrays.mips = &harmonicMips;
+  harmonicArrays.volumeRatio = &harmonicRatio;
+  const ht::MapQuality before = ht::measureMapQuality(mesh, map.parameter, &masks, harmonicArrays);
   ht::BijectivityReport repair;
-  const bool repaired =
-    this->EnforceBijectivity && (before.inverted > 0 || before.flatImage > before.flatByConstruction ||
-                                  ht::countOutsideCuboid(map.parameter, map.scales) > 0);
+  // The map is always optimized when asked: a harmonic map without a fold can still be
+  // squeezed flat (volume ratios of 1e-20 along limbs).
+  const bool repaired = this->EnforceBijectivity != 0;
   if (repaired)
   {
     ok = ht::repairBijectivity(mesh, masks, map.scales, map.parameter, repair, {},
@@ -94,14 +99,24 @@ int vtkHTCuboidMap::RequestData(
       *coordinate[k] = map.parameter.col(k) / map.scales[k];
       map.range[size_t(k)] = { coordinate[k]->minCoeff(), coordinate[k]->maxCoeff() };
     }
-    map.quality = ht::measureMapQuality(mesh, map.parameter, &masks, &map.orientation, &map.jacobian);
-    if (!repair.bijective)
-      vtkWarningMacro(<< "The bijectivity repair left " << map.quality.inverted << " of "
-                      << map.quality.tets << " tetrahedra inverted (" << before.inverted
-                      << " before) and " << repair.outsideAfter
-                      << " vertices outside the cuboid. A partition with Frame = Search "
-                         "(--frame search) tries other layouts.");
   }
+  Eigen::VectorXd mips, volumeRatio;
+  ht::MapQualityArrays arrays;
+  arrays.orientation = &map.orientation;
+  arrays.jacobian = &map.jacobian;
+  arrays.mips = &mips;
+  arrays.volumeRatio = &volumeRatio;
+  map.quality = ht::measureMapQuality(mesh, map.parameter, &masks, arrays);
+  const int outside = ht::countOutsideCuboid(map.parameter, map.scales);
+  const bool bijective = map.quality.inverted == 0 && map.quality.flatImage == 0 &&
+    map.quality.numericallyFlat == 0 && outside == 0;
+  if (!bijective)
+    vtkWarningMacro(<< "The map is not one to one: " << map.quality.inverted << " of "
+                    << map.quality.tets << " tetrahedra inverted, "
+                    << map.quality.flatImage + map.quality.numericallyFlat
+                    << " flat (image volume at most " << map.quality.flatThreshold
+                    << " of the largest) and " << outside << " vertices outside the cuboid"
+                    << (repaired ? "" : " (Enforce Bijectivity is off)") << ".");
 
   if (!vtkHTCoreAdapter::reportStage(this, 0.92, "output arrays"))
   {
@@ -142,6 +157,13 @@ int vtkHTCuboidMap::RequestData(
   }
   output->GetCellData()->AddArray(jacobian);
   output->GetCellData()->AddArray(orientation);
+  vtkHTCoreAdapter::addCellArray(output, "MIPS", mips);
+  vtkHTCoreAdapter::addCellArray(output, "VolumeRatio", volumeRatio);
+  if (!repair.tetsChanged)
+  {
+    vtkHTCoreAdapter::addCellArray(output, "MIPSHarmonic", harmonicMips);
+    vtkHTCoreAdapter::addCellArray(output, "VolumeRatioHarmonic", harmonicRatio);
+  }
 
   vtkFieldData* fields = output->GetFieldData();
   vtkNew<vtkDoubleArray> scales;
@@ -159,6 +181,22 @@ int vtkHTCuboidMap::RequestData(
   vtkHTCoreAdapter::setField(fields, "MeanMIPS", q.meanMips);
   vtkHTCoreAdapter::setField(fields, "MaxMIPS", q.maxMips);
   vtkHTCoreAdapter::setField(fields, "MaxVolumeDistortion", q.maxVolumeDistortion);
+  // Distortion as ../shared/measure counts it (MapQuality.h), after and before the
+  // optimization.
+  const auto distortion = [fields](const ht::MapQuality& m, const std::string& suffix) {
+    vtkHTCoreAdapter::setField(fields, ("MIPSMean" + suffix).c_str(), m.mipsMean);
+    vtkHTCoreAdapter::setField(fields, ("MIPSP99" + suffix).c_str(), m.mipsP99);
+    vtkHTCoreAdapter::setField(fields, ("MIPSMax" + suffix).c_str(), m.mipsMax);
+    vtkHTCoreAdapter::setField(fields, ("VolumeRatioMin" + suffix).c_str(), m.volumeRatioMin);
+    vtkHTCoreAdapter::setField(fields, ("VolumeRatioP001" + suffix).c_str(), m.volumeRatioP001);
+    vtkHTCoreAdapter::setField(fields, ("NumericallyFlat" + suffix).c_str(), double(m.numericallyFlat));
+  };
+  distortion(q, "");
+  distortion(before, "Harmonic");
+  vtkHTCoreAdapter::setField(fields, "FlatThreshold", q.flatThreshold);
+  vtkHTCoreAdapter::setField(fields, "MapKind", std::string(repaired ? "optimized" : "harmonic"));
+  vtkHTCoreAdapter::setField(fields, "OptimizationIterations", double(repair.optimization.iterations));
+  vtkHTCoreAdapter::setField(fields, "OptimizationSeconds", repair.optimizeSeconds);
   vtkHTCoreAdapter::setField(fields, "OrthogonalityEnergy", map.energy);
   vtkHTCoreAdapter::setField(fields, "OrthogonalityEnergyUnitScales", map.energyUnitScales);
   vtkHTCoreAdapter::setField(fields, "BaseVertex", double(map.baseVertex));
@@ -180,7 +218,7 @@ int vtkHTCuboidMap::RequestData(
   vtkHTCoreAdapter::setField(fields, "RepairIterations", double(repair.interior.outerIterations));
   vtkHTCoreAdapter::setField(fields, "OutsideBeforeRepair", double(repaired ? repair.outsideBefore
                                                                              : ht::countOutsideCuboid(map.parameter, map.scales)));
-  vtkHTCoreAdapter::setField(fields, "OutsideCuboid", double(ht::countOutsideCuboid(map.parameter, map.scales)));
+  vtkHTCoreAdapter::setField(fields, "OutsideCuboid", double(outside));
   vtkHTCoreAdapter::setField(fields, "FoldedBoundaryBeforeRepair", double(repair.boundary.foldedBefore));
   // The output's own count: a repair that was not kept left the input's folds.
   vtkHTCoreAdapter::setField(fields, "FoldedBoundaryAfterRepair",
@@ -189,9 +227,7 @@ int vtkHTCuboidMap::RequestData(
   vtkHTCoreAdapter::setField(fields, "RepairFlips", double(repair.tetsChanged ? repair.flips : 0));
   vtkHTCoreAdapter::setField(fields, "RepairClustersSolved", double(repair.clustersSolved));
   vtkHTCoreAdapter::setField(fields, "BordersRepaired", double(repair.boundary.bordersRepaired));
-  vtkHTCoreAdapter::setField(fields, "Bijective", double(map.quality.inverted == 0 &&
-                                       map.quality.flatImage == map.quality.flatByConstruction &&
-                                       ht::countOutsideCuboid(map.parameter, map.scales) == 0));
+  vtkHTCoreAdapter::setField(fields, "Bijective", double(bijective));
   vtkHTCoreAdapter::setField(fields, "ScaleSeconds", map.scaleSeconds);
   vtkHTCoreAdapter::setField(fields, "IntegrateSeconds", map.integrateSeconds);
   const char* names[3] = { "u", "v", "w" };

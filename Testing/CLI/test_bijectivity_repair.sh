@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# harmonic-transfer parameterize on bunny, with the bijectivity repair (the default) and
-# without it (--no-bijectivity-repair): the boundary comes out one to one onto the cuboid's
-# surface, the repair keeps fixed coordinates on their faces, and it removes nearly all
-# inverted tets (measured 372 -> 7; zero is not reached on every mesh: docs/decisions.md
-# section 17). The report says which.
+# harmonic-transfer parameterize on bunny, with the map optimization (the default) and
+# without it (--no-bijectivity-repair, the same as --map harmonic): the boundary comes out
+# one to one onto the cuboid's surface, fixed coordinates stay on their faces, and the
+# folds go (docs/decisions.md section 25). bijective is true exactly when no tet is
+# inverted, flat or numerically flat and no vertex is outside the cuboid.
 set -eu
 cli="$1"
 data="$2"
@@ -26,7 +26,11 @@ assert before == plain["inverted_tetrahedra"], (before, plain["inverted_tetrahed
 assert before > 0, "bunny's harmonic map folds: nothing to test otherwise"
 assert r["folded_boundary_before_repair"] > 0 and r["folded_boundary_after_repair"] == 0, r
 assert after <= before / 10, f"the repair removed too little: {before} -> {after}"
-assert r["bijective"] == (after == 0 and r["outside_cuboid"] == 0), r
+assert r["bijective"] == (after == 0 and r["outside_cuboid"] == 0 and r["flat_tetrahedra"] == 0
+                          and r["numerically_flat"] == 0), r
+assert plain["bijective"] == (plain["inverted_tetrahedra"] == 0 and plain["outside_cuboid"] == 0 and
+                              plain["flat_tetrahedra"] == 0 and plain["numerically_flat"] == 0), plain
+assert plain["numerically_flat"] > 0 and not plain["bijective"], "bunny's harmonic map is squeezed flat"
 assert r["outside_cuboid"] <= r["outside_cuboid_before_repair"] + 10, r
 print(f"inverted {before} -> {after}, folded boundary {r['folded_boundary_before_repair']} -> 0, "
       f"outside {r['outside_cuboid_before_repair']} -> {r['outside_cuboid']}, repair {r['timings_s']['repair']:.2f} s")

@@ -180,7 +180,7 @@ expect_failure rotation_bad "--frame-rotation expects three angles" \
   "$cli" parameterize --input "$work/box.obj" --frame-rotation 10,20
 expect_failure rotation_world "--frame-rotation goes with --frame rotation" \
   "$cli" parameterize --input "$work/box.obj" --frame world --frame-rotation 10,20,30
-expect_failure frame_name "--frame must be 'auto', 'principal', 'world', 'rotation' or 'search'" \
+expect_failure frame_name "--frame must be 'principal', 'world', 'rotation' or 'search'" \
   "$cli" parameterize --input "$work/box.obj" --frame tilted
 expect_failure both_labels "exclude each other" \
   "$cli" parameterize --input "$work/box.obj" --patches "$work/locked.txt" --locked-patches "$work/locked.txt"

@@ -47,11 +47,11 @@ add_test(NAME cli.bad_inputs
 add_test(NAME cli.partition_options
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_partition_options.sh" $<TARGET_FILE:harmonic-transfer>)
 set_tests_properties(cli.partition_options PROPERTIES LABELS cli)
-foreach(part blob fandisk)
-  add_test(NAME cli.frame_auto_${part}
-    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_frame_auto.sh" $<TARGET_FILE:harmonic-transfer>
+foreach(part blob bunny)
+  add_test(NAME cli.frame_given_${part}
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_frame_given.sh" $<TARGET_FILE:harmonic-transfer>
       "${CMAKE_SOURCE_DIR}/Data/blob.vtp" "${HT_SHARED_DATA_DIR}" ${part})
-  set_tests_properties(cli.frame_auto_${part} PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
+  set_tests_properties(cli.frame_given_${part} PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
 endforeach()
 add_test(NAME cli.parameterize_bunny
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_parameterize.sh" $<TARGET_FILE:harmonic-transfer>

@@ -1,0 +1,713 @@
+#include "MapOptimization.h"
+
+#include "FlatElements.h"
+#include "Parallel.h"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+#ifdef HT_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#else
+#include <Eigen/SparseCholesky>
+#endif
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <cstdio>
+#include <cstdlib>
+
+namespace ht
+{
+namespace
+{
+constexpr double infinity = std::numeric_limits<double>::infinity();
+constexpr int64_t tetBlock = 4096; // fixed blocks: sums in block order, same bits on any thread count
+
+using Matrix9 = Eigen::Matrix<double, 9, 9>;
+using Vector9 = Eigen::Matrix<double, 9, 1>;
+
+// d det(J) / dJ.
+Eigen::Matrix3d cofactor(const Eigen::Matrix3d& J)
+{
+  Eigen::Matrix3d c;
+  c.col(0) = J.col(1).cross(J.col(2));
+  c.col(1) = J.col(2).cross(J.col(0));
+  c.col(2) = J.col(0).cross(J.col(1));
+  return c;
+}
+
+// The energy as a function of I2 = |J|_F^2 and D = det J, with its partial derivatives
+// (the d2/dI2^2 term is zero).
+struct Density
+{
+  double value = infinity;
+  double d2 = 0, d3 = 0, d23 = 0, d33 = 0;
+};
+
+Density density(double I2, double D, double eps, double lambda, bool derivatives)
+{
+  Density f;
+  double chi, chi1, chi2;
+  if (eps <= 0)
+  {
+    if (!(D > 0))
+      return f;
+    chi = D;
+    chi1 = 1;
+    chi2 = 0;
+  }
+  else
+  {
+    const double r = std::sqrt(eps * eps + D * D);
+    // For D < 0 the sum (D + r) cancels; the equal form eps^2 / (2 (r - D)) does not.
+    chi = D >= 0 ? 0.5 * (D + r) : 0.5 * eps * eps / (r - D);
+    chi1 = chi / r;
+    chi2 = 0.5 * eps * eps / (r * r * r);
+  }
+  const double a = 1.0 / std::cbrt(chi * chi); // chi^(-2/3)
+  const double inv = 1.0 / chi;
+  const double vol = D * D + 1;
+  f.value = I2 * a / 3.0 + 0.5 * lambda * vol * inv;
+  if (!derivatives)
+    return f;
+  f.d2 = a / 3.0;
+  f.d3 = -2.0 / 9.0 * I2 * a * inv * chi1 + 0.5 * lambda * (2 * D * inv - vol * chi1 * inv * inv);
+  f.d23 = -2.0 / 9.0 * a * inv * chi1;
+  f.d33 = I2 / 3.0 * (10.0 / 9.0 * a * inv * inv * chi1 * chi1 - 2.0 / 3.0 * a * inv * chi2) +
+    0.5 * lambda *
+      (2 * inv - 4 * D * chi1 * inv * inv - vol * chi2 * inv * inv + 2 * vol * chi1 * chi1 * inv * inv * inv);
+  return f;
+}
+
+// Signed SVD J = U diag(s) V^T with U, V rotations (s[2] carries the sign of det J).
+void signedSvd(const Eigen::Matrix3d& J, Eigen::Matrix3d& U, Eigen::Vector3d& s, Eigen::Matrix3d& V)
+{
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  U = svd.matrixU();
+  V = svd.matrixV();
+  s = svd.singularValues();
+  if (U.determinant() < 0)
+  {
+    U.col(2) *= -1;
+    s[2] *= -1;
+  }
+  if (V.determinant() < 0)
+  {
+    V.col(2) *= -1;
+    s[2] *= -1;
+  }
+}
+
+Eigen::Map<const Vector9> asVector(const Eigen::Matrix3d& M)
+{
+  return Eigen::Map<const Vector9>(M.data());
+}
+
+// The nine eigenpairs of the Hessian of f(I2, D) on vec(J): three scaling modes from the
+// Hessian in the singular values, and a twist and a flip per pair of singular values.
+// Eigenvalues below zero are set to zero when projected.
+template <class Mode>
+void hessianEigensystem(const Eigen::Matrix3d& J, const Density& f, bool projected, const Mode& mode)
+{
+  Eigen::Matrix3d U, V;
+  Eigen::Vector3d s;
+  signedSvd(J, U, s, V);
+  const Eigen::Vector3d p(s[1] * s[2], s[0] * s[2], s[0] * s[1]); // d det / d s_i
+  Eigen::Matrix3d A;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      A(i, j) = 2 * f.d23 * (s[i] * p[j] + s[j] * p[i]) + f.d33 * p[i] * p[j] +
+        (i == j ? 2 * f.d2 : f.d3 * s[3 - i - j]);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> scaling(A);
+  const auto clamp = [projected](double value) { return projected ? std::max(value, 0.0) : value; };
+  for (int m = 0; m < 3; ++m)
+  {
+    const double value = clamp(scaling.eigenvalues()[m]);
+    if (value != 0)
+      mode(value, Eigen::Matrix3d(U * scaling.eigenvectors().col(m).asDiagonal() * V.transpose()));
+  }
+  const double r = std::sqrt(0.5);
+  const int pairs[3][3] = { { 1, 2, 0 }, { 0, 2, 1 }, { 0, 1, 2 } };
+  for (const auto& pair : pairs)
+  {
+    const int i = pair[0], j = pair[1], k = pair[2];
+    Eigen::Matrix3d twist = Eigen::Matrix3d::Zero(), flip = Eigen::Matrix3d::Zero();
+    twist(i, j) = r;
+    twist(j, i) = -r;
+    flip(i, j) = r;
+    flip(j, i) = r;
+    const double twistValue = clamp(2 * f.d2 + f.d3 * s[k]);
+    const double flipValue = clamp(2 * f.d2 - f.d3 * s[k]);
+    if (twistValue != 0)
+      mode(twistValue, Eigen::Matrix3d(U * twist * V.transpose()));
+    if (flipValue != 0)
+      mode(flipValue, Eigen::Matrix3d(U * flip * V.transpose()));
+  }
+}
+
+// One tet of the energy.
+struct Term
+{
+  int v[4];
+  double weight;
+  Eigen::Matrix3d gradients; // column l: gradient of the barycentric coordinate of vertex l+1... see grad()
+  Eigen::Vector3d gradient0;
+};
+
+Eigen::Matrix3d jacobianOf(const Term& t, const Points& x)
+{
+  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+  const Eigen::Vector3d x0 = x.row(t.v[0]).transpose();
+  for (int l = 0; l < 3; ++l)
+    J += (x.row(t.v[l + 1]).transpose() - x0) * t.gradients.col(l).transpose();
+  return J;
+}
+
+// The barycentric gradient of local vertex l of a term.
+Eigen::Vector3d gradientOf(const Term& t, int l)
+{
+  return l == 0 ? t.gradient0 : Eigen::Vector3d(t.gradients.col(l - 1));
+}
+
+// A boundary triangle seen in its face plane: its two in-plane axes in the order that
+// makes an outward triangle counter-clockwise.
+struct FaceTriangle
+{
+  int v[3];
+  int axes[2];
+};
+
+double signedArea(const FaceTriangle& f, const Points& x)
+{
+  const double ax = x(f.v[0], f.axes[0]), ay = x(f.v[0], f.axes[1]);
+  return (x(f.v[1], f.axes[0]) - ax) * (x(f.v[2], f.axes[1]) - ay) -
+    (x(f.v[1], f.axes[1]) - ay) * (x(f.v[2], f.axes[0]) - ax);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+class Optimizer
+{
+public:
+  // holdBoundary: every boundary vertex (mask != 0) fixed, not only its face coordinates.
+  Optimizer(const TetMesh& mesh, const std::vector<unsigned char>& masks, const Eigen::Vector3d& scales,
+    const MapOptimizationOptions& options, bool holdBoundary)
+    : mesh_(mesh), options_(options), n_(mesh.points.rows())
+  {
+    const Eigen::Index T = mesh.tets.rows();
+    double sourceVolume = 0;
+    std::vector<double> volumes(size_t(T), 0.0);
+    for (Eigen::Index t = 0; t < T; ++t)
+    {
+      Eigen::Matrix3d edges;
+      for (int l = 0; l < 3; ++l)
+        edges.col(l) = (mesh.points.row(mesh.tets(t, l + 1)) - mesh.points.row(mesh.tets(t, 0))).transpose();
+      volumes[size_t(t)] = edges.determinant() / 6.0;
+      if (volumes[size_t(t)] > 0)
+        sourceVolume += volumes[size_t(t)];
+    }
+    const double scale = std::cbrt(scales.prod() / sourceVolume);
+    for (Eigen::Index t = 0; t < T; ++t)
+    {
+      if (!(volumes[size_t(t)] > 0) || flatKind(&mesh.tets(t, 0), masks) != FlatKind::None)
+      {
+        ++excluded_;
+        continue;
+      }
+      Term term;
+      Eigen::Matrix3d edges;
+      for (int l = 0; l < 4; ++l)
+        term.v[l] = mesh.tets(t, l);
+      for (int l = 0; l < 3; ++l)
+        edges.col(l) = scale * (mesh.points.row(term.v[l + 1]) - mesh.points.row(term.v[0])).transpose();
+      // J = P inverse(edges): the rows of inverse(edges) are the barycentric gradients.
+      const Eigen::Matrix3d inverse = edges.inverse();
+      term.gradients = inverse.transpose();
+      term.gradient0 = -term.gradients.rowwise().sum();
+      term.weight = volumes[size_t(t)] / sourceVolume;
+      terms_.push_back(term);
+    }
+    // Free coordinates, numbered vertex by vertex.
+    dof_.assign(size_t(3 * n_), -1);
+    for (Eigen::Index i = 0; i < n_; ++i)
+      for (int k = 0; k < 3; ++k)
+        if (!((masks[size_t(i)] >> (2 * k)) & 3u) && !(holdBoundary && masks[size_t(i)]))
+          dof_[size_t(3 * i + k)] = freeCount_++;
+  }
+
+  int freeCount() const { return freeCount_; }
+  int termCount() const { return int(terms_.size()); }
+  int excludedCount() const { return excluded_; }
+
+  // E_eps(x); least det J and count of det J <= 0 on the side.
+  double energy(const Points& x, double eps, double* minDet = nullptr, int* nonPositive = nullptr) const
+  {
+    const int64_t blocks = parallelBlocks(int64_t(terms_.size()), tetBlock);
+    std::vector<double> sums(size_t(blocks), 0.0), mins(size_t(blocks), infinity);
+    std::vector<int> counts(size_t(blocks), 0);
+    parallelForBlocks(int64_t(terms_.size()), tetBlock, [&](int64_t b, int64_t begin, int64_t end) {
+      double sum = 0, least = infinity;
+      int count = 0;
+      for (int64_t t = begin; t < end; ++t)
+      {
+        const Term& term = terms_[size_t(t)];
+        const Eigen::Matrix3d J = jacobianOf(term, x);
+        const double D = J.determinant();
+        least = std::min(least, D);
+        count += D <= 0;
+        sum += term.weight * density(J.squaredNorm(), D, eps, options_.lambda, false).value;
+      }
+      sums[size_t(b)] = sum;
+      mins[size_t(b)] = least;
+      counts[size_t(b)] = count;
+    });
+    double total = 0;
+    for (double s : sums)
+      total += s;
+    if (minDet)
+      *minDet = terms_.empty() ? 0 : *std::min_element(mins.begin(), mins.end());
+    if (nonPositive)
+    {
+      *nonPositive = 0;
+      for (int c : counts)
+        *nonPositive += c;
+    }
+    return total;
+  }
+
+  // The pattern of the free coordinates' Hessian (lower triangle) and, per term, where
+  // each of its 78 lower entries goes (-1: a fixed coordinate).
+  void buildPattern()
+  {
+    std::vector<std::vector<int>> neighbours(static_cast<size_t>(n_));
+    for (const Term& t : terms_)
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b)
+          neighbours[size_t(t.v[a])].push_back(t.v[b]);
+    std::vector<Eigen::Index> columnStart(size_t(freeCount_) + 1, 0);
+    std::vector<int> rows;
+    for (Eigen::Index i = 0; i < n_; ++i)
+    {
+      auto& list = neighbours[size_t(i)];
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+      for (int k = 0; k < 3; ++k)
+      {
+        const int column = dof_[size_t(3 * i + k)];
+        if (column < 0)
+          continue;
+        for (int j : list)
+          for (int l = 0; l < 3; ++l)
+          {
+            const int row = dof_[size_t(3 * j + l)];
+            if (row >= column)
+              rows.push_back(row);
+          }
+        columnStart[size_t(column) + 1] = Eigen::Index(rows.size());
+      }
+      std::vector<int>().swap(list);
+    }
+    hessian_.resize(freeCount_, freeCount_);
+    hessian_.resizeNonZeros(Eigen::Index(rows.size()));
+    std::copy(columnStart.begin(), columnStart.end(), hessian_.outerIndexPtr());
+    std::copy(rows.begin(), rows.end(), hessian_.innerIndexPtr());
+    std::fill(hessian_.valuePtr(), hessian_.valuePtr() + rows.size(), 0.0);
+    positions_.assign(terms_.size() * 78, -1);
+    parallelFor(int64_t(terms_.size()), tetBlock, [&](int64_t begin, int64_t end) {
+      for (int64_t t = begin; t < end; ++t)
+      {
+        int local[12];
+        for (int a = 0; a < 4; ++a)
+          for (int k = 0; k < 3; ++k)
+            local[3 * a + k] = dof_[size_t(3 * terms_[size_t(t)].v[a] + k)];
+        int e = 0;
+        for (int p = 0; p < 12; ++p)
+          for (int q = 0; q <= p; ++q, ++e)
+          {
+            int row = local[p], column = local[q];
+            if (row < 0 || column < 0)
+              continue;
+            if (row < column)
+              std::swap(row, column);
+            const int* first = hessian_.innerIndexPtr() + hessian_.outerIndexPtr()[column];
+            const int* last = hessian_.innerIndexPtr() + hessian_.outerIndexPtr()[column + 1];
+            positions_[size_t(t) * 78 + size_t(e)] = int(std::lower_bound(first, last, row) - hessian_.innerIndexPtr());
+          }
+      }
+    });
+  }
+
+  // Gradient (on the free coordinates) and the projected Hessian into hessian_.
+  void assemble(const Points& x, double eps, Eigen::VectorXd& gradient)
+  {
+    gradient.setZero(freeCount_);
+    std::fill(hessian_.valuePtr(), hessian_.valuePtr() + hessian_.nonZeros(), 0.0);
+    constexpr int64_t chunk = 65536;
+    std::vector<double> local;
+    for (int64_t start = 0; start < int64_t(terms_.size()); start += chunk)
+    {
+      const int64_t count = std::min<int64_t>(chunk, int64_t(terms_.size()) - start);
+      local.assign(size_t(count) * 90, 0.0);
+      parallelFor(count, 1024, [&](int64_t begin, int64_t end) {
+        for (int64_t c = begin; c < end; ++c)
+        {
+          const Term& term = terms_[size_t(start + c)];
+          double* out = &local[size_t(c) * 90];
+          const Eigen::Matrix3d J = jacobianOf(term, x);
+          const Density f = density(J.squaredNorm(), J.determinant(), eps, options_.lambda, true);
+          if (!std::isfinite(f.value))
+            continue;
+          const Eigen::Matrix3d dF = 2 * f.d2 * J + f.d3 * cofactor(J);
+          for (int a = 0; a < 4; ++a)
+          {
+            const Eigen::Vector3d g = term.weight * dF * gradientOf(term, a);
+            for (int k = 0; k < 3; ++k)
+              out[3 * a + k] = g[k];
+          }
+          double* h = out + 12;
+          hessianEigensystem(J, f, true, [&](double value, const Eigen::Matrix3d& Q) {
+            double y[12];
+            for (int a = 0; a < 4; ++a)
+            {
+              const Eigen::Vector3d qa = Q * gradientOf(term, a);
+              for (int k = 0; k < 3; ++k)
+                y[3 * a + k] = qa[k];
+            }
+            const double w = term.weight * value;
+            int e = 0;
+            for (int p = 0; p < 12; ++p)
+              for (int q = 0; q <= p; ++q, ++e)
+                h[e] += w * y[p] * y[q];
+          });
+        }
+      });
+      double* values = hessian_.valuePtr();
+      for (int64_t c = 0; c < count; ++c)
+      {
+        const Term& term = terms_[size_t(start + c)];
+        const double* out = &local[size_t(c) * 90];
+        for (int a = 0; a < 4; ++a)
+          for (int k = 0; k < 3; ++k)
+          {
+            const int d = dof_[size_t(3 * term.v[a] + k)];
+            if (d >= 0)
+              gradient[d] += out[3 * a + k];
+          }
+        const int* pos = &positions_[size_t(start + c) * 78];
+        for (int e = 0; e < 78; ++e)
+          if (pos[e] >= 0)
+            values[pos[e]] += out[12 + e];
+      }
+    }
+  }
+
+  const Eigen::SparseMatrix<double>& hessian() const { return hessian_; }
+  const std::vector<int>& dofs() const { return dof_; }
+
+private:
+  const TetMesh& mesh_;
+  MapOptimizationOptions options_;
+  Eigen::Index n_;
+  std::vector<Term> terms_;
+  std::vector<int> dof_;
+  int freeCount_ = 0;
+  int excluded_ = 0;
+  Eigen::SparseMatrix<double> hessian_;
+  std::vector<int> positions_;
+};
+}
+
+double mapEnergyDensity(const Eigen::Matrix3d& J, double eps, double lambda, Eigen::Matrix3d* dF,
+  Matrix9* H, bool projected)
+{
+  const Density f = density(J.squaredNorm(), J.determinant(), eps, lambda, dF || H);
+  if (!std::isfinite(f.value))
+    return f.value;
+  if (dF)
+    *dF = 2 * f.d2 * J + f.d3 * cofactor(J);
+  if (H)
+  {
+    H->setZero();
+    hessianEigensystem(J, f, projected, [&](double value, const Eigen::Matrix3d& Q) {
+      const Vector9 q = asVector(Q);
+      *H += value * q * q.transpose();
+    });
+  }
+  return f.value;
+}
+
+Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
+  const Eigen::Vector3d& scales, const Triangles& boundaryTriangles,
+  const std::vector<int>& patchOfTriangle, Points& parameter, MapOptimizationReport& report,
+  const MapOptimizationOptions& options, const ProgressCallback& progress)
+{
+  const auto start = std::chrono::steady_clock::now();
+  report = {};
+  const Eigen::Index n = mesh.points.rows();
+  if (parameter.rows() != n || Eigen::Index(masks.size()) != n ||
+    Eigen::Index(patchOfTriangle.size()) != boundaryTriangles.rows())
+    return Status::failure("map optimization: sizes of mesh, masks, map or boundary labels disagree");
+  if (!(scales.minCoeff() > 0))
+    return Status::failure("map optimization: the cuboid's scales must be positive");
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+    for (int l = 0; l < 4; ++l)
+      if (mesh.tets(t, l) < 0 || mesh.tets(t, l) >= n)
+        return Status::failure("map optimization: a tet refers to a vertex that does not exist");
+
+  std::vector<FaceTriangle> faces;
+  faces.reserve(size_t(boundaryTriangles.rows()));
+  for (Eigen::Index f = 0; f < boundaryTriangles.rows(); ++f)
+  {
+    const int patch = patchOfTriangle[size_t(f)];
+    if (patch < 0 || patch >= PatchCount)
+      return Status::failure("map optimization: boundary triangle " + std::to_string(f) + " has no patch");
+    const int axis = patch / 2;
+    FaceTriangle face;
+    for (int l = 0; l < 3; ++l)
+      face.v[l] = boundaryTriangles(f, l);
+    // Front/left/top lie at the scale (outward +axis), back/right/bottom at 0 (outward -axis).
+    const bool positive = patch % 2 == 0;
+    face.axes[0] = positive ? (axis + 1) % 3 : (axis + 2) % 3;
+    face.axes[1] = positive ? (axis + 2) % 3 : (axis + 1) % 3;
+    faces.push_back(face);
+  }
+  const auto boundaryPositive = [&](const Points& x) {
+    for (const FaceTriangle& f : faces)
+      if (!(signedArea(f, x) > 0))
+        return false;
+    return true;
+  };
+  Points x = parameter;
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k)
+    {
+      const unsigned bits = (masks[size_t(i)] >> (2 * k)) & 3u;
+      if (bits == 3u)
+        return Status::failure("map optimization: vertex " + std::to_string(i) + " lies on two opposite patches");
+      if (bits)
+        x(i, k) = bits == 1u ? scales[k] : 0.0; // front/left/top: bit 2k; back/right/bottom: bit 2k+1
+    }
+  if (!boundaryPositive(x))
+    return Status::failure("map optimization: the boundary is not one to one onto the cuboid's faces");
+
+  // Two phases: the interior untangled against the held boundary (Garanzha et al.'s
+  // setting; a free boundary would follow the folds outwards), then, from a map with
+  // every tet positive, the whole map with the boundary sliding, every step keeping
+  // every tet positive so that the boundary stays one to one along the way.
+  Optimizer held(mesh, masks, scales, options, true);
+  report.tets = held.termCount();
+  report.excludedTets = held.excludedCount();
+  double minDet = 0;
+  report.energyBefore = held.energy(x, 0.0, &minDet, &report.nonPositiveBefore);
+  report.minJacobianBefore = minDet;
+  const auto chiOf = [](double D, double eps) {
+    const double r = std::sqrt(eps * eps + D * D);
+    return D >= 0 ? 0.5 * (D + r) : 0.5 * eps * eps / (r - D);
+  };
+  const auto epsilonFor = [](double mu, double D) { return D < mu ? 2 * std::sqrt(mu * (mu - D)) : 0.0; };
+  double eps = epsilonFor(options.initialChi, minDet);
+  if (report.nonPositiveBefore == 0 && minDet > 0)
+    report.iterationsToUntangle = 0;
+
+  // Newton steps on one optimizer from eps on; requirePositive: a step may not make a
+  // tet non-positive. Ends when it converges at eps = 0, stalls, or (untangleOnly) as
+  // soon as every tet is positive.
+  const auto run = [&](Optimizer& optimizer, bool requirePositive, bool untangleOnly, double from,
+                     double to) -> Status {
+    if (optimizer.freeCount() == 0 || optimizer.termCount() == 0)
+      return Status::success();
+    auto setupStart = std::chrono::steady_clock::now();
+    optimizer.buildPattern();
+    report.assemblySeconds += secondsSince(setupStart);
+#ifdef HT_HAVE_CHOLMOD
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+#else
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+#endif
+    bool analyzed = false;
+    Eigen::VectorXd gradient, step;
+    double regularization = 1e-10;
+    const std::vector<int>& dof = optimizer.dofs();
+    const auto moved = [&](const Points& base, double alpha) {
+      Points y = base;
+      for (Eigen::Index i = 0; i < n; ++i)
+        for (int k = 0; k < 3; ++k)
+          if (const int d = dof[size_t(3 * i + k)]; d >= 0)
+            y(i, k) += alpha * step[d];
+      return y;
+    };
+    int quietSteps = 0;
+    double leastSigma = options.minimumSigma;
+    int fewest = std::numeric_limits<int>::max(), lastGain = report.iterations;
+    for (int iteration = 0; report.iterations < options.maxIterations; ++iteration)
+    {
+      if (!reportProgress(progress, from + (to - from) * double(report.iterations) / options.maxIterations,
+            "map optimization"))
+        return Status::failure("cancelled");
+      const double before = optimizer.energy(x, eps);
+      auto phaseStart = std::chrono::steady_clock::now();
+      optimizer.assemble(x, eps, gradient);
+      report.assemblySeconds += secondsSince(phaseStart);
+      phaseStart = std::chrono::steady_clock::now();
+      const Eigen::SparseMatrix<double>& H = optimizer.hessian();
+      const double meanDiagonal = H.diagonal().mean();
+      bool factored = false;
+      for (int attempt = 0; attempt < 8 && !factored; ++attempt)
+      {
+        Eigen::SparseMatrix<double> A = H;
+        for (Eigen::Index c = 0; c < A.cols(); ++c)
+          A.coeffRef(c, c) += regularization * meanDiagonal;
+        if (!analyzed)
+        {
+          solver.analyzePattern(A);
+          analyzed = true;
+        }
+        solver.factorize(A);
+        ++report.factorizations;
+        factored = solver.info() == Eigen::Success;
+        if (!factored)
+          regularization *= 100;
+      }
+      if (!factored)
+        return Status::failure("map optimization: the Newton system could not be factored");
+      step = solver.solve(-gradient);
+      report.factorSeconds += secondsSince(phaseStart);
+      double slope = gradient.dot(step);
+      if (!(slope < 0) || !step.allFinite())
+      {
+        step = -gradient;
+        slope = -gradient.squaredNorm();
+      }
+      phaseStart = std::chrono::steady_clock::now();
+      double alpha = 1, after = before;
+      bool accepted = false;
+      int rejected = 0;
+      for (int halving = 0; halving < options.maxLineSearchHalvings; ++halving, alpha *= 0.5)
+      {
+        Points y = moved(x, alpha);
+        if (!boundaryPositive(y))
+        {
+          ++rejected;
+          continue;
+        }
+        int nonPositive = 0;
+        const double e = optimizer.energy(y, eps, nullptr, &nonPositive);
+        if (requirePositive && nonPositive > 0)
+        {
+          ++rejected;
+          continue;
+        }
+        if (std::isfinite(e) && e <= before + 1e-4 * alpha * slope)
+        {
+          x = std::move(y);
+          after = e;
+          accepted = true;
+          break;
+        }
+      }
+      report.lineSearchSeconds += secondsSince(phaseStart);
+      ++report.iterations;
+      int nonPositive = 0;
+      optimizer.energy(x, 0.0, &minDet, &nonPositive);
+      if (std::getenv("HT_DEBUG_OPT"))
+        std::fprintf(stderr, "it %d free %d eps %.3g E %.6g -> %.6g alpha %.3g (rejected %d) nonpos %d minDet %.3g\n",
+          report.iterations, optimizer.freeCount(), eps, before, after, alpha, rejected, nonPositive, minDet);
+      if (report.iterationsToUntangle < 0 && nonPositive == 0 && minDet > 0)
+        report.iterationsToUntangle = report.iterations;
+      if (untangleOnly && nonPositive == 0 && minDet > 0)
+        return Status::success();
+      // Untangling that has not lowered the count of non-positive tets for a while is
+      // stuck in this setting (e.g. a tet whose fold only the boundary can undo).
+      if (nonPositive < fewest)
+      {
+        fewest = nonPositive;
+        lastGain = report.iterations;
+      }
+      else if (untangleOnly && report.iterations - lastGain >= options.stallIterations)
+        return Status::success();
+      if (!accepted)
+      {
+        if (eps > 0)
+        {
+          eps = epsilonFor((1 - options.minimumSigma) * chiOf(minDet, eps), minDet);
+          continue;
+        }
+        report.stalled = true;
+        return Status::success();
+      }
+      const double decrease = (before - after) / std::max(std::abs(before), 1e-300);
+      if (eps > 0)
+      {
+        // A full Newton step means the map follows eps easily: the least decrease of chi
+        // doubles (up to 0.3); a shortened step sets it back to minimumSigma.
+        leastSigma = alpha == 1 ? std::min(0.3, 2 * leastSigma) : options.minimumSigma;
+        const double sigma = std::max(decrease, leastSigma);
+        eps = epsilonFor((1 - sigma) * chiOf(minDet, eps), minDet);
+      }
+      else if (decrease < options.tolerance)
+      {
+        if (++quietSteps >= 2)
+          return Status::success();
+      }
+      else
+        quietSteps = 0;
+    }
+    return Status::success();
+  };
+  if (report.iterationsToUntangle < 0)
+  {
+    const Status ok = run(held, false, true, 0.0, 0.4);
+    if (!ok)
+      return ok;
+  }
+  {
+    Optimizer sliding(mesh, masks, scales, options, false);
+    report.freeVariables = sliding.freeCount();
+    int nonPositive = 0;
+    sliding.energy(x, 0.0, &minDet, &nonPositive);
+    if (nonPositive > 0 || !(minDet > 0))
+    {
+      // What the held boundary leaves: the same untangling with the boundary sliding
+      // (the line search keeps it one to one).
+      const Status ok = run(sliding, false, true, 0.4, 0.6);
+      if (!ok)
+        return ok;
+      sliding.energy(x, 0.0, &minDet, &nonPositive);
+    }
+    if (nonPositive == 0 && minDet > 0)
+    {
+      // Every tet is positive: the barrier energy itself (eps = 0), whose Newton steps
+      // see the walls that the line search enforces.
+      eps = 0;
+      const Status ok = run(sliding, true, false, 0.6, 1.0);
+      if (!ok)
+        return ok;
+    }
+    else
+      report.stalled = true;
+    report.finalEpsilon = eps;
+    report.energyAfter = sliding.energy(x, 0.0, &minDet, &report.nonPositiveAfter);
+    report.minJacobianAfter = minDet;
+  }
+  if (report.nonPositiveAfter <= report.nonPositiveBefore)
+    parameter = x;
+  else
+  {
+    report.energyAfter = report.energyBefore;
+    report.minJacobianAfter = report.minJacobianBefore;
+    report.nonPositiveAfter = report.nonPositiveBefore;
+  }
+  report.seconds = secondsSince(start);
+  if (std::getenv("HT_DEBUG_OPT"))
+    std::fprintf(stderr, "optimization: %.2f s: assembly %.2f factor %.2f line search %.2f, %d factorizations\n",
+      report.seconds, report.assemblySeconds, report.factorSeconds, report.lineSearchSeconds, report.factorizations);
+  reportProgress(progress, 1.0, "map optimization: done");
+  return Status::success();
+}
+}

@@ -1,0 +1,91 @@
+// Foldover-free optimization of the whole cuboid map: the repair of the map's folds and
+// of its squeeze in one principled step (docs/decisions.md, section 25).
+//
+// Energy. E_eps(x) = sum_t w_t f_eps(J_t) over every tet that is not flat by
+// construction (FlatElements.h) and has a source volume,
+//   f_eps(J) = tr(J^T J) / (3 chi^(2/3)) + lambda (det J^2 + 1) / (2 chi),
+//   chi = chi(det J, eps) = (det J + sqrt(eps^2 + det J^2)) / 2,
+// the regularized shape + volume energy of Garanzha et al. 2021 ("Foldover-free maps in
+// 50 lines of code"). J_t maps the source tet, scaled uniformly so that the solid's
+// volume equals the cuboid's, onto the parameter tet, and w_t is the tet's share of the
+// source volume. At eps = 0 and det J > 0, f is MIPS (1 for a similarity) plus lambda
+// times a volume term (1 for a volume-preserving map) and +infinity as det J -> 0: a
+// barrier. For eps > 0 it is finite on inverted tets, so a tangled map can be optimized.
+//
+// Unknowns. Coordinate k of vertex i is free unless its patch mask has a patch of axis k
+// (CuboidMap.h); fixed coordinates are set to exactly 0 or scales[k] and never move. So
+// patch vertices slide in their face plane, border vertices along their cuboid edge
+// line and corners stay, and every vertex of the mesh is an unknown: the squeeze of the
+// harmonic map is removed where it is, not only around the folds.
+//
+// Solver. Newton's method with the Hessian of each tet projected onto the positive
+// semidefinite matrices by its analytic eigensystem (f depends on |J|_F^2 and det J only:
+// the eigenvectors are U M V^T for the signed SVD J = U S V^T, Smith et al. 2019,
+// "Analytic eigensystems for isotropic distortion energies"), assembled on the free
+// coordinates and factored by CHOLMOD (Eigen's sparse LDLT without it); the symbolic
+// factorization is done once. Backtracking line search with the Armijo condition; a step
+// is feasible only when every boundary triangle stays positively oriented in its face
+// (the boundary stays one to one onto the cuboid's surface, so that positive tets make
+// the whole map one to one) and, once eps = 0, every tet stays positive.
+//
+// Schedule (Garanzha et al.). With D the least det J: eps_0 makes chi(D_0, eps_0) =
+// initialChi when D_0 < initialChi (so numerically flat tets are treated like inverted
+// ones), else eps_0 = 0. After each Newton step, sigma = max(1 - E_after / E_before,
+// minimumSigma), mu = (1 - sigma) chi(D, eps) and eps = 2 sqrt(mu (mu - D)) when D < mu
+// (chi(D, eps) = mu then), else 0. At eps = 0 the iterations go on until the energy's
+// relative decrease stays below tolerance.
+#pragma once
+
+#include "Mesh.h"
+#include "Status.h"
+
+#include <vector>
+
+namespace ht
+{
+struct MapOptimizationOptions
+{
+  double lambda = 1.0;         // weight of the volume term
+  double initialChi = 0.1;     // chi at the worst tet for the first eps
+  double minimumSigma = 0.1;   // least relative decrease of chi at the worst tet per step
+  int maxIterations = 200;     // Newton steps in all
+  double tolerance = 1e-6;     // relative energy decrease at eps = 0 that ends the run
+  int maxLineSearchHalvings = 40;
+  int stallIterations = 15;    // untangling steps without fewer non-positive tets that end a phase
+};
+
+struct MapOptimizationReport
+{
+  int tets = 0;             // tets in the energy
+  int excludedTets = 0;     // flat by construction or of zero source volume: not in it
+  int freeVariables = 0;    // free coordinates
+  int iterations = 0;       // Newton steps taken
+  int iterationsToUntangle = -1; // steps until no tet was inverted or flat (-1: never)
+  int factorizations = 0;
+  double energyBefore = 0, energyAfter = 0; // E_0 (at eps = 0; infinite when tangled)
+  double minJacobianBefore = 0, minJacobianAfter = 0; // least det J over the energy's tets
+  int nonPositiveBefore = 0, nonPositiveAfter = 0;    // tets with det J <= 0 (floating point)
+  double finalEpsilon = 0;
+  bool stalled = false;     // no step decreased the energy
+  double assemblySeconds = 0, factorSeconds = 0, lineSearchSeconds = 0, seconds = 0;
+};
+
+// mesh: #V points, #T positively oriented tets (the source solid); masks: #V patch masks
+// (Mesh.h); scales: c0, c1, c2 > 0; boundaryTriangles: #F by 3 outward boundary triangles
+// with tet-mesh indices, patchOfTriangle: #F patch of each (one common patch bit of its
+// three vertices); parameter: #V by 3, in: a map whose boundary is one to one onto the
+// cuboid's surface (embedBoundaryBijectively), out: the optimized map. The result keeps
+// every fixed coordinate exactly, every boundary triangle positive in its face, and never
+// has more non-positive tets than the input. Fails on mismatched sizes, a boundary
+// triangle folded in its face on input, or cancellation (parameter then unchanged).
+Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
+  const Eigen::Vector3d& scales, const Triangles& boundaryTriangles,
+  const std::vector<int>& patchOfTriangle, Points& parameter, MapOptimizationReport& report,
+  const MapOptimizationOptions& options = {}, const ProgressCallback& progress = {});
+
+// The energy density f_eps(J) above, its gradient dF (3 by 3, df/dJ) and the projected
+// Hessian H (9 by 9 on J's entries in column-major order), for tests. eps = 0 and
+// det J <= 0 give +infinity. projected = false gives the exact Hessian.
+double mapEnergyDensity(const Eigen::Matrix3d& J, double eps, double lambda,
+  Eigen::Matrix3d* dF = nullptr, Eigen::Matrix<double, 9, 9>* H = nullptr, bool projected = true);
+}

@@ -1,0 +1,221 @@
+// The foldover-free map optimization (MapOptimization.h): the energy's derivatives and
+// its Hessian's eigensystem against finite differences, then constructed folds, twists
+// and squeezed layers on a cube that the optimization clears with the fixed coordinates
+// exact and the boundary one to one.
+#include "BoundarySurface.h"
+#include "MapOptimization.h"
+#include "MapQuality.h"
+#include "TestMeshes.h"
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace
+{
+using Matrix9 = Eigen::Matrix<double, 9, 9>;
+
+Eigen::Matrix3d randomMatrix(std::mt19937& random, bool positive)
+{
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  for (;;)
+  {
+    Eigen::Matrix3d J;
+    for (int i = 0; i < 9; ++i)
+      J.data()[i] = d(random);
+    J += Eigen::Matrix3d::Identity() * (positive ? 1.0 : 0.0);
+    if (!positive || J.determinant() > 0.05)
+      return J;
+  }
+}
+
+// The boundary triangles of a cube mesh with their patch (the one common mask bit).
+void boundaryLabels(const ht::TetMesh& mesh, const std::vector<unsigned char>& masks,
+  ht::Triangles& triangles, std::vector<int>& patches)
+{
+  triangles = ht::extractBoundary(mesh).surface.triangles;
+  patches.assign(size_t(triangles.rows()), -1);
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    const unsigned common = masks[size_t(triangles(f, 0))] & masks[size_t(triangles(f, 1))] &
+      masks[size_t(triangles(f, 2))];
+    for (int p = 0; p < ht::PatchCount; ++p)
+      if (common == (1u << p))
+        patches[size_t(f)] = p;
+  }
+}
+
+int offFace(const std::vector<unsigned char>& masks, const Eigen::Vector3d& scales, const ht::Points& x)
+{
+  int off = 0;
+  for (Eigen::Index i = 0; i < x.rows(); ++i)
+    for (int k = 0; k < 3; ++k)
+    {
+      if (masks[size_t(i)] & (1u << (2 * k)))
+        off += x(i, k) != scales[k];
+      if (masks[size_t(i)] & (1u << (2 * k + 1)))
+        off += x(i, k) != 0.0;
+    }
+  return off;
+}
+
+struct Cube
+{
+  ht::TetMesh mesh = ht::testing::unitCubeTets(6);
+  std::vector<unsigned char> masks = ht::testing::cubeFaceMasks(mesh);
+  Eigen::Vector3d scales{ 1.0, 1.2, 0.9 };
+  ht::Triangles triangles;
+  std::vector<int> patches;
+  Cube() { boundaryLabels(mesh, masks, triangles, patches); }
+  ht::Points identity() const { return mesh.points * scales.asDiagonal(); }
+};
+}
+
+TEST(MapEnergy, GradientAndHessianMatchFiniteDifferences)
+{
+  std::mt19937 random(7);
+  for (int trial = 0; trial < 40; ++trial)
+  {
+    const bool barrier = trial % 2 == 0;
+    const double eps = barrier ? 0.0 : 0.3;
+    const Eigen::Matrix3d J = randomMatrix(random, barrier);
+    Eigen::Matrix3d dF;
+    Matrix9 H;
+    const double f = ht::mapEnergyDensity(J, eps, 1.0, &dF, &H, false);
+    ASSERT_TRUE(std::isfinite(f));
+    const double h = 1e-6;
+    for (int e = 0; e < 9; ++e)
+    {
+      Eigen::Matrix3d plus = J, minus = J;
+      plus.data()[e] += h;
+      minus.data()[e] -= h;
+      Eigen::Matrix3d dPlus, dMinus;
+      const double fPlus = ht::mapEnergyDensity(plus, eps, 1.0, &dPlus);
+      const double fMinus = ht::mapEnergyDensity(minus, eps, 1.0, &dMinus);
+      const double scale = 1 + std::abs(dF.data()[e]);
+      EXPECT_NEAR((fPlus - fMinus) / (2 * h), dF.data()[e], 1e-5 * scale) << "trial " << trial;
+      for (int g = 0; g < 9; ++g)
+      {
+        const double fd = (dPlus.data()[g] - dMinus.data()[g]) / (2 * h);
+        EXPECT_NEAR(fd, H(g, e), 1e-4 * (1 + std::abs(H(g, e)))) << "trial " << trial << " entry " << g << "," << e;
+      }
+    }
+    // Projected: positive semidefinite, and equal to the exact one where that already is.
+    Matrix9 P;
+    ht::mapEnergyDensity(J, eps, 1.0, nullptr, &P, true);
+    const Eigen::SelfAdjointEigenSolver<Matrix9> exact(H), projected(P);
+    EXPECT_GE(projected.eigenvalues().minCoeff(), -1e-9 * (1 + projected.eigenvalues().maxCoeff()));
+    if (exact.eigenvalues().minCoeff() > 0)
+      EXPECT_LT((P - H).norm(), 1e-9 * (1 + H.norm()));
+  }
+}
+
+TEST(MapEnergy, MinimalAtRotationsAndBarrierAtZeroVolume)
+{
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  Eigen::Matrix3d dF;
+  EXPECT_NEAR(ht::mapEnergyDensity(R, 0.0, 1.0, &dF), 2.0, 1e-12);
+  EXPECT_LT(dF.norm(), 1e-12);
+  Eigen::Matrix3d flat = Eigen::Matrix3d::Identity();
+  flat(2, 2) = 0;
+  EXPECT_TRUE(std::isinf(ht::mapEnergyDensity(flat, 0.0, 1.0)));
+  flat(2, 2) = -0.5;
+  EXPECT_TRUE(std::isinf(ht::mapEnergyDensity(flat, 0.0, 1.0)));
+  EXPECT_TRUE(std::isfinite(ht::mapEnergyDensity(flat, 0.1, 1.0)));
+}
+
+TEST(MapOptimization, KeepsTheIdentityOfAScaledCube)
+{
+  Cube c;
+  c.scales = Eigen::Vector3d::Ones();
+  ht::Points x = c.identity();
+  ht::MapOptimizationReport report;
+  ASSERT_TRUE(ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, x, report).ok);
+  EXPECT_LT((x - c.identity()).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_NEAR(report.energyAfter, 2.0, 1e-9);
+}
+
+TEST(MapOptimization, ClearsInteriorFoldsAndKeepsFixedCoordinatesExact)
+{
+  Cube c;
+  ht::Points x = c.identity();
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> d(-0.35, 0.35);
+  for (Eigen::Index i = 0; i < x.rows(); ++i)
+    if (c.masks[size_t(i)] == 0)
+      for (int k = 0; k < 3; ++k)
+        x(i, k) += d(random) * c.scales[k];
+  const int before = ht::measureMapQuality(c.mesh, x).inverted;
+  ASSERT_GT(before, 50);
+  ht::MapOptimizationReport report;
+  const ht::Status ok = ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, x, report);
+  ASSERT_TRUE(ok.ok) << ok.message;
+  const ht::MapQuality q = ht::measureMapQuality(c.mesh, x);
+  EXPECT_EQ(q.inverted, 0);
+  EXPECT_EQ(q.flatImage, 0);
+  EXPECT_EQ(report.nonPositiveAfter, 0);
+  EXPECT_GE(report.iterationsToUntangle, 1);
+  EXPECT_EQ(offFace(c.masks, c.scales, x), 0);
+  // Back near the identity: distortion close to a similarity.
+  EXPECT_LT(q.maxMips / 3.0, 1.5);
+}
+
+TEST(MapOptimization, UnsqueezesALayerAndSlidesTheBoundary)
+{
+  // u = x^8: the layer near x = 0 is squeezed (det J down to about 1e-5), the face
+  // positions of the side patches with it. The optimization lets the boundary slide.
+  Cube c;
+  ht::Points x = c.identity();
+  x.col(0) = c.mesh.points.col(0).array().pow(8.0).matrix() * c.scales[0];
+  ht::MapOptimizationReport report;
+  const ht::Status ok = ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, x, report);
+  ASSERT_TRUE(ok.ok) << ok.message;
+  EXPECT_LT(report.minJacobianBefore, 1e-4);
+  EXPECT_GT(report.minJacobianAfter, 0.5);
+  EXPECT_LT(report.energyAfter, report.energyBefore);
+  EXPECT_EQ(offFace(c.masks, c.scales, x), 0);
+  EXPECT_EQ(ht::measureMapQuality(c.mesh, x).inverted, 0);
+  EXPECT_LT((x - c.identity()).cwiseAbs().maxCoeff(), 1e-3);
+}
+
+TEST(MapOptimization, UntwistsTheInteriorAboutAnAxis)
+{
+  // The interior turned by up to 150 degrees about the z axis, the boundary held: a
+  // twist no single-vertex move undoes.
+  Cube c;
+  c.scales = Eigen::Vector3d::Ones();
+  ht::Points x = c.identity();
+  for (Eigen::Index i = 0; i < x.rows(); ++i)
+  {
+    if (c.masks[size_t(i)] != 0)
+      continue;
+    const Eigen::Vector2d p(x(i, 0) - 0.5, x(i, 1) - 0.5);
+    const double r = p.norm(), angle = 2.6 * (1 - 2 * std::max(std::abs(p[0]), std::abs(p[1])));
+    x(i, 0) = 0.5 + std::cos(angle) * p[0] - std::sin(angle) * p[1];
+    x(i, 1) = 0.5 + std::sin(angle) * p[0] + std::cos(angle) * p[1];
+    (void)r;
+  }
+  ASSERT_GT(ht::measureMapQuality(c.mesh, x).inverted, 20);
+  ht::MapOptimizationReport report;
+  ASSERT_TRUE(ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, x, report).ok);
+  EXPECT_EQ(ht::measureMapQuality(c.mesh, x).inverted, 0);
+  EXPECT_EQ(report.nonPositiveAfter, 0);
+}
+
+TEST(MapOptimization, RejectsAFoldedBoundaryAndBadSizes)
+{
+  Cube c;
+  ht::Points x = c.identity();
+  const Eigen::Index front = ht::testing::vertexAt(c.mesh, 1.0, 0.5, 0.5);
+  ASSERT_GE(front, 0);
+  x(front, 1) += 0.4; // across its neighbours in the front face
+  const ht::Points input = x;
+  ht::MapOptimizationReport report;
+  ht::Status ok = ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, x, report);
+  EXPECT_FALSE(ok.ok);
+  EXPECT_NE(ok.message.find("one to one"), std::string::npos) << ok.message;
+  EXPECT_TRUE((x.array() == input.array()).all());
+  ht::Points shorter = x.topRows(x.rows() - 1);
+  EXPECT_FALSE(ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, shorter, report).ok);
+}
