@@ -1,11 +1,10 @@
 #!/usr/bin/env bash
-# The bijectivity repair on the real meshes: inverted tets before and after, vertices
-# outside the cuboid, folded boundary triangles, flips, repair seconds, from report.json of
-# `harmonic-transfer parameterize`, at default size and at 15k / 40k / 90k target
-# vertices; fandisk also with --frame search. The default frame is auto: where the principal
-# frame's repaired map still folds, the frame search runs (the "frame" column says
-# "auto: search" then, and "principal after" is the principal frame's count). Prints a
-# markdown table (BENCHMARKS.md, "Bijectivity repair").
+# The map optimization on the real meshes, in the principal frame (the default; no frame
+# search): inverted and numerically flat tets, vertices outside the cuboid, p99 MIPS and
+# least volume ratio of the harmonic map and of the optimized one, flips, seconds, from
+# report.json of `harmonic-transfer parameterize`, at default size and at 15k / 40k / 90k
+# target vertices; fandisk also with --frame search. Prints a markdown table
+# (BENCHMARKS.md, "Map optimization").
 #   bash bench/bijectivity.sh [OUTDIR [--table]]   (--table: only the table, from OUTDIR)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -25,26 +24,23 @@ table() { # one row per run from its report.json
   /usr/bin/python3 - "$out" "${runs[@]}" <<'PY'
 import json, os, sys
 out, runs = sys.argv[1], sys.argv[2:]
-print("| mesh | target | frame | vertices | tets | inverted before | after | principal after | outside before | after"
-      " | folded boundary before | after | mean MIPS before | after | max MIPS before | after | flips | repair s | total s |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+print("| mesh | target | frame | vertices | tets | inverted before | after | flat before | after | outside after"
+      " | p99 MIPS before | after | min volume ratio before | after | flips | tetgen s | optimize s | total s |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for run in runs:
     mesh, size, *frame = run.split()
     name = f"{mesh}-{size}" + (f"-{frame[0]}" if frame else "")
     path = os.path.join(out, name, "report.json")
     if not os.path.exists(path):
-        print(f"| {mesh} | {size} | {frame[0] if frame else 'auto'} | failed |")
+        print(f"| {mesh} | {size} | {frame[0] if frame else 'principal'} | failed |")
         continue
     r = json.load(open(path))
-    fb = r.get("frame_fallback", {})
-    label = frame[0] if frame else ("auto: search" if fb.get("used") else "auto")
-    principal = fb["principal_inverted"] if fb.get("tried") else (r["inverted_tetrahedra"] if not frame else "-")
-    print("| %s | %s | %s | %d | %d | %d | %d | %s | %d | %d | %d | %d | %.3g | %.3g | %.3g | %.3g | %s | %.2f | %.1f |" % (
-        mesh, size, label, r["vertices"], r["tetrahedra"],
-        r["inverted_before_repair"], r["inverted_tetrahedra"], principal, r["outside_cuboid_before_repair"],
-        r["outside_cuboid"], r["folded_boundary_before_repair"], r["folded_boundary_after_repair"],
-        r["mips_mean_before_repair"], r["mips_mean"], r["mips_max_before_repair"], r["mips_max"],
-        r.get("repair_flips", "-"), r["timings_s"].get("repair", 0), r["timings_s"].get("total", 0)))
+    d, h, t = r["distortion"], r["distortion_harmonic"], r["timings_s"]
+    print("| %s | %s | %s | %d | %d | %d | %d | %d | %d | %d | %.3g | %.3g | %.2g | %.2g | %s | %.1f | %.1f | %.1f |" % (
+        mesh, size, frame[0] if frame else "principal", r["vertices"], r["tetrahedra"],
+        r["inverted_before_repair"], r["inverted_tetrahedra"], h["numerically_flat"], r["numerically_flat"],
+        r["outside_cuboid"], h["mips_p99"], d["mips_p99"], h["volume_ratio_min"], d["volume_ratio_min"],
+        r.get("repair_flips", "-"), t.get("tetrahedralize", 0), t.get("repair_optimize", 0), t.get("total", 0)))
 PY
 }
 if [ "${2:-}" = "--table" ]; then table; exit 0; fi

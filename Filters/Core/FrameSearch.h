@@ -39,8 +39,12 @@ struct FrameSearchOptions
   PartitionOptions partition;
   FlatElementOptions flat;
   HarmonicFormsOptions forms;
-  BijectivityOptions repair;
+  // Candidates are ranked by the quick repair of section 17 (single moves, clusters,
+  // flips: seconds per candidate); the chosen frame's map is optimized downstream by the
+  // Cuboid Map (MapOptimization.h), which on fandisk takes minutes per candidate.
+  BijectivityOptions repair = rankingRepairOptions();
   static std::vector<Eigen::Vector3d> defaultTurns();
+  static BijectivityOptions rankingRepairOptions();
 };
 
 struct FrameCandidate

@@ -12,6 +12,7 @@
 #endif
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -148,6 +149,92 @@ void hessianEigensystem(const Eigen::Matrix3d& J, const Density& f, bool project
   }
 }
 
+// The boundary triangles' barrier in their face plane: f(J) = |J|_F^2 / (2 det J) +
+// lambda (det J^2 + 1) / (2 det J), +infinity for det J <= 0 (a triangle is never allowed
+// to fold, so no eps).
+Density density2(double I2, double D, double lambda, bool derivatives)
+{
+  Density f;
+  if (!(D > 0))
+    return f;
+  const double inv = 1.0 / D;
+  f.value = 0.5 * I2 * inv + 0.5 * lambda * (D * D + 1) * inv;
+  if (!derivatives)
+    return f;
+  f.d2 = 0.5 * inv;
+  f.d3 = -0.5 * I2 * inv * inv + lambda * (0.5 - 0.5 * inv * inv);
+  f.d23 = -0.5 * inv * inv;
+  f.d33 = (I2 + lambda) * inv * inv * inv;
+  return f;
+}
+
+// The four eigenpairs of the 2D density's Hessian on vec(J) (as hessianEigensystem):
+// two scaling modes, a twist (2 f_I2 + f_D) and a flip (2 f_I2 - f_D); projected.
+template <class Mode>
+void hessianEigensystem2(const Eigen::Matrix2d& J, const Density& f, const Mode& mode, bool projected = true)
+{
+  Eigen::JacobiSVD<Eigen::Matrix2d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix2d U = svd.matrixU(), V = svd.matrixV();
+  Eigen::Vector2d s = svd.singularValues();
+  if (U.determinant() < 0)
+  {
+    U.col(1) *= -1;
+    s[1] *= -1;
+  }
+  if (V.determinant() < 0)
+  {
+    V.col(1) *= -1;
+    s[1] *= -1;
+  }
+  const Eigen::Vector2d p(s[1], s[0]);
+  Eigen::Matrix2d A;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j)
+      A(i, j) = 2 * f.d23 * (s[i] * p[j] + s[j] * p[i]) + f.d33 * p[i] * p[j] + (i == j ? 2 * f.d2 : f.d3);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> scaling(A);
+  const auto emit = [&](double value, const Eigen::Matrix2d& Q) {
+    if (!projected || value > 0)
+      mode(value, Q);
+  };
+  for (int m = 0; m < 2; ++m)
+    emit(scaling.eigenvalues()[m], U * scaling.eigenvectors().col(m).asDiagonal() * V.transpose());
+  const double r = std::sqrt(0.5);
+  Eigen::Matrix2d twist, flip;
+  twist << 0, r, -r, 0;
+  flip << 0, r, r, 0;
+  emit(2 * f.d2 + f.d3, U * twist * V.transpose());
+  emit(2 * f.d2 - f.d3, U * flip * V.transpose());
+}
+
+// A boundary triangle of the energy in its face plane: the in-plane axes ordered so that
+// an outward triangle is counter-clockwise, and the barycentric gradients of its source
+// triangle (scaled so that its patch's area equals its face's).
+struct TriangleTerm
+{
+  int v[3];
+  int axes[2];
+  double weight;
+  Eigen::Matrix2d gradients; // column l: gradient of vertex l+1's barycentric coordinate
+  Eigen::Vector2d gradient0;
+};
+
+Eigen::Matrix2d jacobianOf(const TriangleTerm& t, const Points& x)
+{
+  Eigen::Matrix2d J = Eigen::Matrix2d::Zero();
+  for (int l = 0; l < 2; ++l)
+  {
+    const Eigen::Vector2d edge(x(t.v[l + 1], t.axes[0]) - x(t.v[0], t.axes[0]),
+      x(t.v[l + 1], t.axes[1]) - x(t.v[0], t.axes[1]));
+    J += edge * t.gradients.col(l).transpose();
+  }
+  return J;
+}
+
+Eigen::Vector2d gradientOf(const TriangleTerm& t, int l)
+{
+  return l == 0 ? t.gradient0 : Eigen::Vector2d(t.gradients.col(l - 1));
+}
+
 // One tet of the energy.
 struct Term
 {
@@ -241,6 +328,52 @@ public:
           dof_[size_t(3 * i + k)] = freeCount_++;
   }
 
+  // Boundary triangles as barrier terms (only where the boundary slides), with a total
+  // weight of weight against the tets' 1.
+  void setTriangles(const Points& source, const Triangles& triangles, const std::vector<int>& patches,
+    const Eigen::Vector3d& scales, double weight)
+  {
+    triangles_.clear();
+    std::array<double, PatchCount> patchArea{};
+    std::vector<double> areas(size_t(triangles.rows()), 0.0);
+    double total = 0;
+    for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+    {
+      const Eigen::Vector3d a = source.row(triangles(f, 0)).transpose();
+      areas[size_t(f)] = 0.5 * (source.row(triangles(f, 1)).transpose() - a)
+                                 .cross(source.row(triangles(f, 2)).transpose() - a)
+                                 .norm();
+      patchArea[size_t(patches[size_t(f)])] += areas[size_t(f)];
+      total += areas[size_t(f)];
+    }
+    for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+    {
+      if (!(areas[size_t(f)] > 0))
+        continue;
+      const int patch = patches[size_t(f)], axis = patch / 2;
+      const bool positive = patch % 2 == 0;
+      TriangleTerm term;
+      for (int l = 0; l < 3; ++l)
+        term.v[l] = triangles(f, l);
+      term.axes[0] = positive ? (axis + 1) % 3 : (axis + 2) % 3;
+      term.axes[1] = positive ? (axis + 2) % 3 : (axis + 1) % 3;
+      const double scale = std::sqrt(scales[(axis + 1) % 3] * scales[(axis + 2) % 3] / patchArea[size_t(patch)]);
+      const Eigen::Vector3d a = source.row(term.v[0]).transpose();
+      const Eigen::Vector3d b = source.row(term.v[1]).transpose() - a;
+      const Eigen::Vector3d c = source.row(term.v[2]).transpose() - a;
+      const Eigen::Vector3d e1 = b.normalized();
+      const Eigen::Vector3d e2 = b.cross(c).cross(b).normalized(); // in plane, towards c
+      Eigen::Matrix2d edges;
+      edges << b.dot(e1), c.dot(e1), b.dot(e2), c.dot(e2);
+      edges *= scale;
+      const Eigen::Matrix2d inverse = edges.inverse();
+      term.gradients = inverse.transpose();
+      term.gradient0 = -term.gradients.rowwise().sum();
+      term.weight = weight * areas[size_t(f)] / total;
+      triangles_.push_back(term);
+    }
+  }
+
   int freeCount() const { return freeCount_; }
   int termCount() const { return int(terms_.size()); }
   int excludedCount() const { return excluded_; }
@@ -270,6 +403,11 @@ public:
     double total = 0;
     for (double s : sums)
       total += s;
+    for (const TriangleTerm& term : triangles_)
+    {
+      const Eigen::Matrix2d J = jacobianOf(term, x);
+      total += term.weight * density2(J.squaredNorm(), J.determinant(), options_.lambda, false).value;
+    }
     if (minDet)
       *minDet = terms_.empty() ? 0 : *std::min_element(mins.begin(), mins.end());
     if (nonPositive)
@@ -341,6 +479,30 @@ public:
           }
       }
     });
+    // A boundary triangle's edges are tet edges: its entries are in the pattern already.
+    trianglePositions_.assign(triangles_.size() * 21, -1);
+    for (size_t f = 0; f < triangles_.size(); ++f)
+    {
+      int local[6];
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 2; ++c)
+          local[2 * a + c] = dof_[size_t(3 * triangles_[f].v[a] + triangles_[f].axes[c])];
+      int e = 0;
+      for (int p = 0; p < 6; ++p)
+        for (int q = 0; q <= p; ++q, ++e)
+        {
+          int row = local[p], column = local[q];
+          if (row < 0 || column < 0)
+            continue;
+          if (row < column)
+            std::swap(row, column);
+          const int* first = hessian_.innerIndexPtr() + hessian_.outerIndexPtr()[column];
+          const int* last = hessian_.innerIndexPtr() + hessian_.outerIndexPtr()[column + 1];
+          const int* found = std::lower_bound(first, last, row);
+          if (found != last && *found == row)
+            trianglePositions_[f * 21 + size_t(e)] = int(found - hessian_.innerIndexPtr());
+        }
+    }
   }
 
   // Gradient (on the free coordinates) and the projected Hessian into hessian_.
@@ -405,6 +567,46 @@ public:
             values[pos[e]] += out[12 + e];
       }
     }
+    double* values = hessian_.valuePtr();
+    for (size_t f = 0; f < triangles_.size(); ++f)
+    {
+      const TriangleTerm& term = triangles_[f];
+      const Eigen::Matrix2d J = jacobianOf(term, x);
+      const Density d = density2(J.squaredNorm(), J.determinant(), options_.lambda, true);
+      if (!std::isfinite(d.value))
+        continue;
+      Eigen::Matrix2d dF;
+      boundaryEnergyDensity(J, options_.lambda, &dF);
+      int local[6];
+      for (int a = 0; a < 3; ++a)
+      {
+        const Eigen::Vector2d g = term.weight * dF * gradientOf(term, a);
+        for (int c = 0; c < 2; ++c)
+        {
+          local[2 * a + c] = dof_[size_t(3 * term.v[a] + term.axes[c])];
+          if (local[2 * a + c] >= 0)
+            gradient[local[2 * a + c]] += g[c];
+        }
+      }
+      double h[21] = {};
+      hessianEigensystem2(J, d, [&](double value, const Eigen::Matrix2d& Q) {
+        double y[6];
+        for (int a = 0; a < 3; ++a)
+        {
+          const Eigen::Vector2d qa = Q * gradientOf(term, a);
+          y[2 * a] = qa[0];
+          y[2 * a + 1] = qa[1];
+        }
+        int e = 0;
+        for (int p = 0; p < 6; ++p)
+          for (int q = 0; q <= p; ++q, ++e)
+            h[e] += term.weight * value * y[p] * y[q];
+      });
+      const int* pos = &trianglePositions_[f * 21];
+      for (int e = 0; e < 21; ++e)
+        if (pos[e] >= 0)
+          values[pos[e]] += h[e];
+    }
   }
 
   const Eigen::SparseMatrix<double>& hessian() const { return hessian_; }
@@ -420,6 +622,8 @@ private:
   int excluded_ = 0;
   Eigen::SparseMatrix<double> hessian_;
   std::vector<int> positions_;
+  std::vector<TriangleTerm> triangles_;
+  std::vector<int> trianglePositions_;
 };
 }
 
@@ -438,6 +642,28 @@ double mapEnergyDensity(const Eigen::Matrix3d& J, double eps, double lambda, Eig
       const Vector9 q = asVector(Q);
       *H += value * q * q.transpose();
     });
+  }
+  return f.value;
+}
+
+double boundaryEnergyDensity(const Eigen::Matrix2d& J, double lambda, Eigen::Matrix2d* dF,
+  Eigen::Matrix4d* H, bool projected)
+{
+  const Density f = density2(J.squaredNorm(), J.determinant(), lambda, dF || H);
+  if (!std::isfinite(f.value))
+    return f.value;
+  if (dF)
+  {
+    const Eigen::Matrix2d cof = (Eigen::Matrix2d() << J(1, 1), -J(1, 0), -J(0, 1), J(0, 0)).finished();
+    *dF = 2 * f.d2 * J + f.d3 * cof;
+  }
+  if (H)
+  {
+    H->setZero();
+    hessianEigensystem2(J, f, [&](double value, const Eigen::Matrix2d& Q) {
+      const Eigen::Map<const Eigen::Vector4d> q(Q.data());
+      *H += value * q * q.transpose();
+    }, projected);
   }
   return f.value;
 }
@@ -530,7 +756,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
 #else
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
 #endif
-    bool analyzed = false;
+    bool analyzed = false, factoredOnce = false;
     Eigen::VectorXd gradient, step;
     double regularization = 1e-10;
     const std::vector<int>& dof = optimizer.dofs();
@@ -557,7 +783,48 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       phaseStart = std::chrono::steady_clock::now();
       const Eigen::SparseMatrix<double>& H = optimizer.hessian();
       const double meanDiagonal = H.diagonal().mean();
-      bool factored = false;
+      // Inexact Newton: conjugate gradients on this step's system, preconditioned by the
+      // factorization of an earlier one; a new factorization only when they do not
+      // converge in a few iterations (a triangular solve costs far less than a
+      // factorization of a 3D mesh).
+      bool solved = false;
+      if (factoredOnce)
+      {
+        const double shift = regularization * meanDiagonal;
+        const auto apply = [&](const Eigen::VectorXd& v) {
+          Eigen::VectorXd y = H.selfadjointView<Eigen::Lower>() * v;
+          y += shift * v;
+          return y;
+        };
+        const Eigen::VectorXd b = -gradient;
+        Eigen::VectorXd d = Eigen::VectorXd::Zero(b.size()), r = b;
+        Eigen::VectorXd z = solver.solve(r), p = z;
+        double rz = r.dot(z);
+        const double target = options.newtonTolerance * b.norm();
+        for (int k = 0; k < options.maxConjugateGradients && rz > 0; ++k)
+        {
+          const Eigen::VectorXd q = apply(p);
+          const double curvature = p.dot(q);
+          if (!(curvature > 0))
+            break;
+          const double a = rz / curvature;
+          d += a * p;
+          r -= a * q;
+          ++report.conjugateGradients;
+          if (r.norm() <= target)
+          {
+            solved = true;
+            break;
+          }
+          z = solver.solve(r);
+          const double rzNext = r.dot(z);
+          p = z + (rzNext / rz) * p;
+          rz = rzNext;
+        }
+        if (solved)
+          step = std::move(d);
+      }
+      bool factored = solved;
       for (int attempt = 0; attempt < 8 && !factored; ++attempt)
       {
         Eigen::SparseMatrix<double> A = H;
@@ -576,7 +843,11 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       }
       if (!factored)
         return Status::failure("map optimization: the Newton system could not be factored");
-      step = solver.solve(-gradient);
+      if (!solved)
+      {
+        step = solver.solve(-gradient);
+        factoredOnce = true;
+      }
       report.factorSeconds += secondsSince(phaseStart);
       double slope = gradient.dot(step);
       if (!(slope < 0) || !step.allFinite())
@@ -615,7 +886,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       ++report.iterations;
       int nonPositive = 0;
       optimizer.energy(x, 0.0, &minDet, &nonPositive);
-      if (std::getenv("HT_DEBUG_OPT"))
+      if (std::getenv("HT_OPTIMIZE_TRACE"))
         std::fprintf(stderr, "it %d free %d eps %.3g E %.6g -> %.6g alpha %.3g (rejected %d) nonpos %d minDet %.3g\n",
           report.iterations, optimizer.freeCount(), eps, before, after, alpha, rejected, nonPositive, minDet);
       if (report.iterationsToUntangle < 0 && nonPositive == 0 && minDet > 0)
@@ -668,6 +939,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
   }
   {
     Optimizer sliding(mesh, masks, scales, options, false);
+    sliding.setTriangles(mesh.points, boundaryTriangles, patchOfTriangle, scales, options.boundaryWeight);
     report.freeVariables = sliding.freeCount();
     int nonPositive = 0;
     sliding.energy(x, 0.0, &minDet, &nonPositive);
@@ -704,9 +976,10 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
     report.nonPositiveAfter = report.nonPositiveBefore;
   }
   report.seconds = secondsSince(start);
-  if (std::getenv("HT_DEBUG_OPT"))
-    std::fprintf(stderr, "optimization: %.2f s: assembly %.2f factor %.2f line search %.2f, %d factorizations\n",
-      report.seconds, report.assemblySeconds, report.factorSeconds, report.lineSearchSeconds, report.factorizations);
+  if (std::getenv("HT_OPTIMIZE_TRACE"))
+    std::fprintf(stderr, "optimization: %.2f s: assembly %.2f solve %.2f line search %.2f, %d factorizations, %d CG iterations\n",
+      report.seconds, report.assemblySeconds, report.factorSeconds, report.lineSearchSeconds, report.factorizations,
+      report.conjugateGradients);
   reportProgress(progress, 1.0, "map optimization: done");
   return Status::success();
 }

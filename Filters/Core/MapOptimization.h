@@ -22,18 +22,31 @@
 // semidefinite matrices by its analytic eigensystem (f depends on |J|_F^2 and det J only:
 // the eigenvectors are U M V^T for the signed SVD J = U S V^T, Smith et al. 2019,
 // "Analytic eigensystems for isotropic distortion energies"), assembled on the free
-// coordinates and factored by CHOLMOD (Eigen's sparse LDLT without it); the symbolic
-// factorization is done once. Backtracking line search with the Armijo condition; a step
-// is feasible only when every boundary triangle stays positively oriented in its face
-// (the boundary stays one to one onto the cuboid's surface, so that positive tets make
-// the whole map one to one) and, once eps = 0, every tet stays positive.
+// coordinates into a pattern built once. The system is solved inexactly: conjugate
+// gradients preconditioned by the latest CHOLMOD factorization (Eigen's sparse LDLT
+// without CHOLMOD), and a new factorization only when they do not converge in a few
+// iterations. Backtracking line search with the Armijo condition; a step is feasible only
+// when every boundary triangle stays positively oriented in its face (the boundary stays
+// one to one onto the cuboid's surface, so that positive tets make the whole map one to
+// one) and, where the phase asks, every tet stays positive. While the boundary slides its
+// triangles are in the energy too, as a barrier in their face plane:
+//   g(J2) = tr(J2^T J2) / (2 det J2) + lambda (det J2^2 + 1) / (2 det J2),
+// J2 from the source triangle (its patch scaled to the face's area), weight
+// boundaryWeight in all, so that Newton's steps see the faces' walls.
 //
-// Schedule (Garanzha et al.). With D the least det J: eps_0 makes chi(D_0, eps_0) =
-// initialChi when D_0 < initialChi (so numerically flat tets are treated like inverted
-// ones), else eps_0 = 0. After each Newton step, sigma = max(1 - E_after / E_before,
-// minimumSigma), mu = (1 - sigma) chi(D, eps) and eps = 2 sqrt(mu (mu - D)) when D < mu
-// (chi(D, eps) = mu then), else 0. At eps = 0 the iterations go on until the energy's
-// relative decrease stays below tolerance.
+// Phases. (1) The interior untangled with the whole boundary held, by eps continuation
+// (Garanzha et al.): with D the least det J, eps_0 makes chi(D_0, eps_0) = initialChi;
+// after each Newton step sigma = max(1 - E_after / E_before, s), mu = (1 - sigma)
+// chi(D, eps), eps = 2 sqrt(mu (mu - D)) when D < mu (chi(D, eps) = mu then), else 0; s
+// starts at minimumSigma, doubles after each full step (up to 0.3) and falls back after a
+// shortened one. It ends when no tet is non-positive, or after stallIterations steps
+// without fewer. (2) Where tets stay non-positive, the same with the boundary sliding.
+// (3) From a map with every tet positive: eps = 0 (the barrier energy), boundary sliding,
+// no step may make a tet non-positive, until the energy's relative decrease stays below
+// tolerance for two steps. A map that is already positive starts at (3).
+//
+// With the environment variable HT_OPTIMIZE_TRACE set, each Newton step prints one line
+// (eps, energy, step length, non-positive tets) and the run its timings on stderr.
 #pragma once
 
 #include "Mesh.h"
@@ -51,6 +64,14 @@ struct MapOptimizationOptions
   int maxIterations = 200;     // Newton steps in all
   double tolerance = 1e-6;     // relative energy decrease at eps = 0 that ends the run
   int maxLineSearchHalvings = 40;
+  // Newton systems are solved to this relative residual by conjugate gradients
+  // preconditioned with the last factorization, and factored anew when that takes more
+  // than maxConjugateGradients iterations.
+  double newtonTolerance = 1e-2;
+  int maxConjugateGradients = 20;
+  // Weight of the boundary triangles' barrier in their faces (against the tets' total of
+  // 1) while the boundary slides: it keeps Newton's steps off the faces' walls.
+  double boundaryWeight = 0.1;
   int stallIterations = 15;    // untangling steps without fewer non-positive tets that end a phase
 };
 
@@ -62,12 +83,13 @@ struct MapOptimizationReport
   int iterations = 0;       // Newton steps taken
   int iterationsToUntangle = -1; // steps until no tet was inverted or flat (-1: never)
   int factorizations = 0;
+  int conjugateGradients = 0; // iterations of the preconditioned CG, all steps
   double energyBefore = 0, energyAfter = 0; // E_0 (at eps = 0; infinite when tangled)
   double minJacobianBefore = 0, minJacobianAfter = 0; // least det J over the energy's tets
   int nonPositiveBefore = 0, nonPositiveAfter = 0;    // tets with det J <= 0 (floating point)
   double finalEpsilon = 0;
   bool stalled = false;     // no step decreased the energy
-  double assemblySeconds = 0, factorSeconds = 0, lineSearchSeconds = 0, seconds = 0;
+  double assemblySeconds = 0, factorSeconds = 0, lineSearchSeconds = 0, seconds = 0; // factorSeconds: factorizations and CG
 };
 
 // mesh: #V points, #T positively oriented tets (the source solid); masks: #V patch masks
@@ -88,4 +110,9 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
 // det J <= 0 give +infinity. projected = false gives the exact Hessian.
 double mapEnergyDensity(const Eigen::Matrix3d& J, double eps, double lambda,
   Eigen::Matrix3d* dF = nullptr, Eigen::Matrix<double, 9, 9>* H = nullptr, bool projected = true);
+
+// The boundary triangles' barrier g(J2) above (+infinity for det J2 <= 0), its gradient
+// and its Hessian on J2's entries in column-major order, for tests.
+double boundaryEnergyDensity(const Eigen::Matrix2d& J, double lambda, Eigen::Matrix2d* dF = nullptr,
+  Eigen::Matrix4d* H = nullptr, bool projected = true);
 }

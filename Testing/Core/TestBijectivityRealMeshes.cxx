@@ -1,5 +1,5 @@
-// The map optimization on the real meshes of the shared data folder, at the default size
-// and at a coarse one (15,000 target vertices), through the core pipeline: TetGen,
+// The map optimization on the real meshes of the shared data folder, at the default size,
+// through the core pipeline: TetGen,
 // partition, flat split, the three forms, integration, repair, in the principal frame
 // only (no frame search: docs/decisions.md section 25). Each run prints the inverted tets
 // and the distortion before and after. After the repair: no vertex outside the cuboid, no
@@ -148,12 +148,10 @@ TEST_P(BijectivityRealMesh, RepairLeavesTheMapOneToOne)
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, BijectivityRealMesh,
-  // Coarse: 15,000 target vertices; mannequin's and armadillo's surfaces alone have more
-  // (24,103 and 95,203 vertices with the surface kept), so their coarse run is the default.
-  ::testing::Values(std::make_tuple("spot", 0), std::make_tuple("spot", 15000),
-    std::make_tuple("mannequin", 0), std::make_tuple("bunny", 0), std::make_tuple("bunny", 15000),
-    std::make_tuple("max-planck", 0), std::make_tuple("max-planck", 15000),
-    std::make_tuple("fandisk", 0), std::make_tuple("fandisk", 15000)),
+  // Default size only: the coarse (15,000) and larger runs are in bench/bijectivity.sh
+  // (spot at 15k alone takes about 50 s under a loaded machine).
+  ::testing::Values(std::make_tuple("spot", 0), std::make_tuple("mannequin", 0),
+    std::make_tuple("bunny", 0), std::make_tuple("max-planck", 0), std::make_tuple("fandisk", 0)),
   [](const ::testing::TestParamInfo<BijectivityRealMesh::ParamType>& info) {
     std::string name = std::get<0>(info.param);
     for (char& c : name)

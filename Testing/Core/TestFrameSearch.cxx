@@ -47,7 +47,9 @@ int repairedScore(const Solid& solid, const Eigen::Matrix3d& frame)
   ht::CuboidMap map;
   EXPECT_TRUE(ht::integrateToCuboid(mesh, masks, forms, {}, map).ok);
   ht::BijectivityReport report;
-  EXPECT_TRUE(ht::repairBijectivity(mesh, masks, map.scales, map.parameter, report).ok);
+  // The search's own ranking repair (FrameSearchOptions::rankingRepairOptions).
+  EXPECT_TRUE(ht::repairBijectivity(mesh, masks, map.scales, map.parameter, report,
+    ht::FrameSearchOptions::rankingRepairOptions()).ok);
   return report.invertedAfter + report.outsideAfter;
 }
 }

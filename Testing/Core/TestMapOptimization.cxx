@@ -111,6 +111,40 @@ TEST(MapEnergy, GradientAndHessianMatchFiniteDifferences)
   }
 }
 
+TEST(MapEnergy, BoundaryBarrierMatchesFiniteDifferences)
+{
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> d(-0.6, 0.6);
+  for (int trial = 0; trial < 40; ++trial)
+  {
+    Eigen::Matrix2d J;
+    do
+      J << 1 + d(random), d(random), d(random), 1 + d(random);
+    while (J.determinant() < 0.05);
+    Eigen::Matrix2d dF;
+    Eigen::Matrix4d H;
+    ASSERT_TRUE(std::isfinite(ht::boundaryEnergyDensity(J, 1.0, &dF, &H, false)));
+    const double h = 1e-6;
+    for (int e = 0; e < 4; ++e)
+    {
+      Eigen::Matrix2d plus = J, minus = J, dPlus, dMinus;
+      plus.data()[e] += h;
+      minus.data()[e] -= h;
+      const double fd = (ht::boundaryEnergyDensity(plus, 1.0, &dPlus) - ht::boundaryEnergyDensity(minus, 1.0, &dMinus)) / (2 * h);
+      EXPECT_NEAR(fd, dF.data()[e], 1e-5 * (1 + std::abs(fd)));
+      for (int g = 0; g < 4; ++g)
+        EXPECT_NEAR((dPlus.data()[g] - dMinus.data()[g]) / (2 * h), H(g, e), 1e-4 * (1 + std::abs(H(g, e))));
+    }
+    Eigen::Matrix4d P;
+    ht::boundaryEnergyDensity(J, 1.0, nullptr, &P, true);
+    EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(P).eigenvalues().minCoeff(), -1e-9 * (1 + P.norm()));
+  }
+  Eigen::Matrix2d folded;
+  folded << 1, 0, 0, -0.1;
+  EXPECT_TRUE(std::isinf(ht::boundaryEnergyDensity(folded, 1.0)));
+  EXPECT_NEAR(ht::boundaryEnergyDensity(Eigen::Matrix2d::Identity(), 1.0), 2.0, 1e-12);
+}
+
 TEST(MapEnergy, MinimalAtRotationsAndBarrierAtZeroVolume)
 {
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
@@ -133,7 +167,8 @@ TEST(MapOptimization, KeepsTheIdentityOfAScaledCube)
   ht::MapOptimizationReport report;
   ASSERT_TRUE(ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, x, report).ok);
   EXPECT_LT((x - c.identity()).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_NEAR(report.energyAfter, 2.0, 1e-9);
+  // Tets and boundary triangles both at their minimum, 1 + lambda, the triangles weighted.
+  EXPECT_NEAR(report.energyAfter, 2.0 * (1 + ht::MapOptimizationOptions().boundaryWeight), 1e-9);
 }
 
 TEST(MapOptimization, ClearsInteriorFoldsAndKeepsFixedCoordinatesExact)
