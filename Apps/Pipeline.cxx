@@ -239,7 +239,6 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("borders_repaired", (long long)field(f, "BordersRepaired"));
   json.value("repair_iterations", (long long)field(f, "RepairIterations"));
   json.value("repair_flips", (long long)field(f, "RepairFlips"));
-  json.value("repair_clusters_solved", (long long)field(f, "RepairClustersSolved"));
   json.value("flat_tetrahedra", (long long)field(f, "FlatTetrahedra"));
   json.value("flat_by_construction", (long long)field(f, "FlatByConstruction"));
   json.value("flat_elements_before_split", (long long)field(f, "FlatElementsBefore"));
@@ -325,8 +324,6 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("repair", field(f, "RepairSeconds"));
   json.value("repair_boundary", field(f, "RepairBoundarySeconds"));
   json.value("repair_follow", field(f, "RepairFollowSeconds"));
-  json.value("repair_local", field(f, "RepairLocalSeconds"));
-  json.value("repair_clusters", field(f, "RepairClusterSeconds"));
   json.value("repair_flips", field(f, "RepairFlipSeconds"));
   json.value("repair_optimize", field(f, "OptimizationSeconds"));
   json.value("cuboid_stage", result.secondsCuboid);

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The sanitizer run of scripts/test.sh (docs/decisions.md, "Sanitizers and fuzzing"):
 # builds into build-asan with AddressSanitizer + UndefinedBehaviorSanitizer (no ParaView
-# plugin or Python wrapping: the CLI and the filters only), runs every test but the slow.*
-# ones and those on the larger real meshes (bunny, the smallest, stays: about 5 times
-# slower under the sanitizers, the others took 8 of 11 minutes), and fails on any
+# plugin or Python wrapping: the CLI and the filters only), runs every test but those on
+# the larger real meshes (bunny, the smallest, stays for the partition, the scan repair and
+# the CLI's parameterize test; its map-optimization tests, about 20 s each in Release,
+# are left out with the others: they took minutes under the sanitizers), and fails on any
 # sanitizer report, even one a test tolerated. With clang and
 # libFuzzer it also builds the fuzzer and runs it on 3000 inputs from seed 1 (HT_FUZZ_RUNS).
 set -euo pipefail
@@ -43,7 +44,7 @@ export HT_FUZZ_RUNS="${HT_FUZZ_RUNS-3000}"
 export HT_FUZZ_SECONDS="${HT_FUZZ_SECONDS:-60}"
 cd "$build"
 status=0
-skip='^slow[.]|armadillo|mannequin|[Ff]andisk|[Mm]ax.?[Pp]lanck|spot|^Transfer[.]RealMesh'
+skip='armadillo|mannequin|[Ff]andisk|[Mm]ax.?[Pp]lanck|spot|^Transfer[.]RealMesh|BijectivityRealMesh|frame_given_bunny|bijectivity_repair'
 ctest --output-on-failure -j 2 --timeout 900 -E "$skip" || status=$?
 echo "test-sanitizers: tests ran in $(($(date +%s) - built)) s"
 if [ -n "$(ls -A "$reports")" ]; then

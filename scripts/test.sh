@@ -4,7 +4,6 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/setup.sh"
 cd "$root/build"
-# -E '^slow[.]': the untangling tests (see Testing/Core/CMakeLists.txt).
-ctest --output-on-failure -j 2 --timeout 600 -E '^slow[.]'
+ctest --output-on-failure -j 2 --timeout 600
 # The same code under AddressSanitizer + UndefinedBehaviorSanitizer, and a short fuzz run.
 bash "$root/scripts/test-sanitizers.sh"

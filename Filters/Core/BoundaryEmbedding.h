@@ -1,6 +1,6 @@
 // A one-to-one map of the boundary onto the cuboid's surface, made from the harmonic
 // map's boundary positions with as few changes as possible: the first stage of the
-// bijectivity repair (Bijectivity.h), after which only interior vertices move.
+// bijectivity repair (Bijectivity.h).
 //
 // The cuboid map fixes coordinate k of a vertex on a patch of axis k (CuboidMap.h), so a
 // patch vertex keeps two free coordinates (its position in the face), a vertex on a patch
@@ -23,8 +23,8 @@
 //      without chords along one side (those are split beforehand: FlatElements.h (d)).
 //
 // The result maps every patch one to one onto its face and the boundary one to one onto
-// the cuboid's surface; the interior is then untangled against it (Untangle.h with the
-// boundary held).
+// the cuboid's surface; the whole map is then optimized from it (MapOptimization.h, with
+// the boundary sliding in its faces).
 #pragma once
 
 #include "Mesh.h"

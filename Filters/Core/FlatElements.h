@@ -136,7 +136,7 @@ Status splitFlatByConstruction(TetMesh& mesh, std::vector<unsigned char>& masks,
   std::vector<int>* vertexIds = nullptr, const FlatElementOptions& options = {});
 
 // Splits every edge of the given tets at its midpoint: a refinement for places where the
-// untangling stays stuck (see Untangle.h). New vertices get the mask of where their edge
+// untangling stays stuck. New vertices get the mask of where their edge
 // lies: 0 inside the solid, the bit of P inside patch P, both bits on a border between two
 // patches. When parameter (#V by 3) is given, each new vertex gets the midpoint of its
 // edge's parameter positions, so the piecewise linear map is unchanged and gains freedom.

@@ -8,13 +8,6 @@
 
 namespace ht
 {
-BijectivityOptions FrameSearchOptions::rankingRepairOptions()
-{
-  BijectivityOptions options;
-  options.optimize = false;
-  return options;
-}
-
 std::vector<Eigen::Vector3d> FrameSearchOptions::defaultTurns()
 {
   // The base frame, the three half-right turns about one axis, the three about two, four

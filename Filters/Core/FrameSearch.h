@@ -12,11 +12,13 @@
 //      cuboid: the score before repair;
 //   3. the repairTop candidates of least score are repaired (repairBijectivity), and the
 //      one left with the fewest inverted tets plus outside vertices wins (ties: the score
-//      before repair, then the better partition fidelity). repairTop = 0 chooses by the
-//      score before repair alone.
+//      before repair, then the better partition fidelity). repairTop = 0 (the default)
+//      chooses by the score before repair alone: since the repair optimizes the whole map
+//      (MapOptimization.h, seconds to minutes per candidate), ranking by it costs more
+//      than the search itself.
 // Costs one partition and three solves per candidate plus repairTop repairs: for a
-// 90k-vertex mesh about 13 times the harmonic part, which is why it is a choice (Frame =
-// Search), not the default.
+// 90k-vertex mesh about 13 times the harmonic part. The search changes the layout a
+// transfer relies on, so it is an explicit choice (Frame = Search), never a fallback.
 #pragma once
 
 #include "Bijectivity.h"
@@ -35,16 +37,12 @@ struct FrameSearchOptions
   // first should be (0, 0, 0), the base frame itself. The 24 rotations of the cube give
   // the same layout, so the turns lie within 45 degrees.
   std::vector<Eigen::Vector3d> turns = defaultTurns();
-  int repairTop = 3;
+  int repairTop = 0;
   PartitionOptions partition;
   FlatElementOptions flat;
   HarmonicFormsOptions forms;
-  // Candidates are ranked by the quick repair of section 17 (single moves, clusters,
-  // flips: seconds per candidate); the chosen frame's map is optimized downstream by the
-  // Cuboid Map (MapOptimization.h), which on fandisk takes minutes per candidate.
-  BijectivityOptions repair = rankingRepairOptions();
+  BijectivityOptions repair; // for the repairTop candidates
   static std::vector<Eigen::Vector3d> defaultTurns();
-  static BijectivityOptions rankingRepairOptions();
 };
 
 struct FrameCandidate

@@ -741,10 +741,11 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
   if (report.nonPositiveBefore == 0 && minDet > 0)
     report.iterationsToUntangle = 0;
 
-  // Newton steps on one optimizer from eps on; requirePositive: a step may not make a
+  // Newton steps on one optimizer from eps on; allowedNonPositive >= 0: a step may not
+  // leave more non-positive tets than that (0: every tet stays positive); -1: any. The
   // tet non-positive. Ends when it converges at eps = 0, stalls, or (untangleOnly) as
   // soon as every tet is positive.
-  const auto run = [&](Optimizer& optimizer, bool requirePositive, bool untangleOnly, double from,
+  const auto run = [&](Optimizer& optimizer, int allowedNonPositive, bool untangleOnly, double from,
                      double to) -> Status {
     if (optimizer.freeCount() == 0 || optimizer.termCount() == 0)
       return Status::success();
@@ -869,7 +870,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
         }
         int nonPositive = 0;
         const double e = optimizer.energy(y, eps, nullptr, &nonPositive);
-        if (requirePositive && nonPositive > 0)
+        if (allowedNonPositive >= 0 && nonPositive > allowedNonPositive)
         {
           ++rejected;
           continue;
@@ -893,6 +894,14 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
         report.iterationsToUntangle = report.iterations;
       if (untangleOnly && nonPositive == 0 && minDet > 0)
         return Status::success();
+      if (allowedNonPositive > 0 && nonPositive == 0 && minDet > 0)
+      {
+        // The last inverted tets came free: the barrier energy from here on.
+        allowedNonPositive = 0;
+        eps = 0;
+        quietSteps = 0;
+        continue;
+      }
       // Untangling that has not lowered the count of non-positive tets for a while is
       // stuck in this setting (e.g. a tet whose fold only the boundary can undo).
       if (nonPositive < fewest)
@@ -913,7 +922,9 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
         return Status::success();
       }
       const double decrease = (before - after) / std::max(std::abs(before), 1e-300);
-      if (eps > 0)
+      // With tets left inverted (allowedNonPositive > 0) eps stays: lowering it would only
+      // press those tets flat, which the flips after this have to undo.
+      if (eps > 0 && allowedNonPositive <= 0)
       {
         // A full Newton step means the map follows eps easily: the least decrease of chi
         // doubles (up to 0.3); a shortened step sets it back to minimumSigma.
@@ -921,7 +932,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
         const double sigma = std::max(decrease, leastSigma);
         eps = epsilonFor((1 - sigma) * chiOf(minDet, eps), minDet);
       }
-      else if (decrease < options.tolerance)
+      if (!untangleOnly && (eps == 0 || allowedNonPositive > 0) && decrease < options.tolerance)
       {
         if (++quietSteps >= 2)
           return Status::success();
@@ -933,7 +944,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
   };
   if (report.iterationsToUntangle < 0)
   {
-    const Status ok = run(held, false, true, 0.0, 0.4);
+    const Status ok = run(held, -1, true, 0.0, 0.4);
     if (!ok)
       return ok;
   }
@@ -947,7 +958,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
     {
       // What the held boundary leaves: the same untangling with the boundary sliding
       // (the line search keeps it one to one).
-      const Status ok = run(sliding, false, true, 0.4, 0.6);
+      const Status ok = run(sliding, -1, true, 0.4, 0.6);
       if (!ok)
         return ok;
       sliding.energy(x, 0.0, &minDet, &nonPositive);
@@ -957,12 +968,22 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       // Every tet is positive: the barrier energy itself (eps = 0), whose Newton steps
       // see the walls that the line search enforces.
       eps = 0;
-      const Status ok = run(sliding, true, false, 0.6, 1.0);
+      const Status ok = run(sliding, 0, false, 0.6, 1.0);
       if (!ok)
         return ok;
     }
     else
+    {
       report.stalled = true;
+      if (options.polishTangled)
+      {
+        // Tets that stay inverted: the rest of the map is still optimized at the last
+        // eps, no step adding a non-positive tet.
+        const Status ok = run(sliding, nonPositive, false, 0.6, 1.0);
+        if (!ok)
+          return ok;
+      }
+    }
     report.finalEpsilon = eps;
     report.energyAfter = sliding.energy(x, 0.0, &minDet, &report.nonPositiveAfter);
     report.minJacobianAfter = minDet;

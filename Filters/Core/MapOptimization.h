@@ -43,7 +43,10 @@
 // without fewer. (2) Where tets stay non-positive, the same with the boundary sliding.
 // (3) From a map with every tet positive: eps = 0 (the barrier energy), boundary sliding,
 // no step may make a tet non-positive, until the energy's relative decrease stays below
-// tolerance for two steps. A map that is already positive starts at (3).
+// tolerance for two steps. A map that is already positive starts at (3). Where tets stay
+// non-positive after (2) (report.stalled), with polishTangled (3) runs at the last eps
+// instead, no step adding a non-positive tet, so that the rest of the map is optimized all
+// the same; should the last ones come free, the barrier energy takes over.
 //
 // With the environment variable HT_OPTIMIZE_TRACE set, each Newton step prints one line
 // (eps, energy, step length, non-positive tets) and the run its timings on stderr.
@@ -73,6 +76,9 @@ struct MapOptimizationOptions
   // 1) while the boundary slides: it keeps Newton's steps off the faces' walls.
   double boundaryWeight = 0.1;
   int stallIterations = 15;    // untangling steps without fewer non-positive tets that end a phase
+  // Where tets stay inverted after phase (2): optimize the rest at the last eps (phase 3
+  // with them allowed). Off, the map is returned as (2) left it: the caller flips first.
+  bool polishTangled = true;
 };
 
 struct MapOptimizationReport

@@ -209,13 +209,11 @@ int vtkHTCuboidMap::RequestData(
   vtkHTCoreAdapter::setField(fields, "MinJacobianBeforeRepair", before.minJacobian);
   vtkHTCoreAdapter::setField(fields, "RepairApplied", double(repaired));
   vtkHTCoreAdapter::setField(fields, "RepairSeconds", repair.seconds);
-  // Where the repair's time went (Bijectivity.h: steps 2, 3, 4, 5, 6).
+  // Where the repair's time went (Bijectivity.h: steps 1 to 4).
   vtkHTCoreAdapter::setField(fields, "RepairBoundarySeconds", repair.boundarySeconds);
   vtkHTCoreAdapter::setField(fields, "RepairFollowSeconds", repair.followSeconds);
-  vtkHTCoreAdapter::setField(fields, "RepairLocalSeconds", repair.localSeconds);
-  vtkHTCoreAdapter::setField(fields, "RepairClusterSeconds", repair.clusterSeconds);
   vtkHTCoreAdapter::setField(fields, "RepairFlipSeconds", repair.flipSeconds);
-  vtkHTCoreAdapter::setField(fields, "RepairIterations", double(repair.interior.outerIterations));
+  vtkHTCoreAdapter::setField(fields, "RepairIterations", double(repair.optimization.iterations));
   vtkHTCoreAdapter::setField(fields, "OutsideBeforeRepair", double(repaired ? repair.outsideBefore
                                                                              : ht::countOutsideCuboid(map.parameter, map.scales)));
   vtkHTCoreAdapter::setField(fields, "OutsideCuboid", double(outside));
@@ -225,7 +223,6 @@ int vtkHTCuboidMap::RequestData(
     double(repair.kept ? repair.boundary.foldedAfter : repair.boundary.foldedBefore));
   vtkHTCoreAdapter::setField(fields, "RepairKept", double(repair.kept));
   vtkHTCoreAdapter::setField(fields, "RepairFlips", double(repair.tetsChanged ? repair.flips : 0));
-  vtkHTCoreAdapter::setField(fields, "RepairClustersSolved", double(repair.clustersSolved));
   vtkHTCoreAdapter::setField(fields, "BordersRepaired", double(repair.boundary.bordersRepaired));
   vtkHTCoreAdapter::setField(fields, "Bijective", double(bijective));
   vtkHTCoreAdapter::setField(fields, "ScaleSeconds", map.scaleSeconds);

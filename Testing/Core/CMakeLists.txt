@@ -9,11 +9,5 @@ foreach (test_source IN LISTS HT_CORE_TESTS)
   target_include_directories(${test_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(${test_name} PRIVATE
     HT_SHARED_DATA_DIR="${HT_SHARED_DATA_DIR}")
-  # The untangling does not yet finish in reasonable time on real meshes (bijectivity
-  # issue): its tests are named slow.* and left out of scripts/test.sh.
-  if (test_name STREQUAL "TestUntangle")
-    gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "slow." PROPERTIES LABELS core)
-  else ()
-    gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
-  endif ()
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 endforeach ()

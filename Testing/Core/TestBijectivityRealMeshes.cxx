@@ -13,7 +13,9 @@
 #include "BoundaryEmbedding.h"
 #include "BoundarySurface.h"
 #include "CuboidMap.h"
-#include "FrameSearch.h"
+#include "BoundaryPartition.h"
+#include "FlatElements.h"
+#include "HarmonicForms.h"
 #include "MapQuality.h"
 #include "Tetrahedralize.h"
 #include "TestMeshes.h"
@@ -36,20 +38,12 @@ struct Repaired
 };
 
 // The core pipeline from a tet mesh; false (with a failure recorded) when a stage fails.
-bool parameterize(const ht::TetrahedralizeResult& tets, bool search,
-  const ht::BijectivityOptions& repairOptions, Repaired& out)
+bool parameterize(const ht::TetrahedralizeResult& tets, const ht::BijectivityOptions& repairOptions,
+  Repaired& out)
 {
   ht::Status ok = ht::Status::success();
   const ht::SurfaceMesh boundary = ht::extractBoundary(tets.mesh).surface;
-  Eigen::Matrix3d frame = ht::principalAxesFrame(boundary);
-  if (search)
-  {
-    ht::FrameSearchReport searchReport;
-    ok = ht::searchFrame(tets.mesh, boundary, frame, frame, searchReport);
-    EXPECT_TRUE(ok.ok) << ok.message;
-    if (!ok)
-      return false;
-  }
+  const Eigen::Matrix3d frame = ht::principalAxesFrame(boundary);
   const ht::PartitionResult partition = ht::partitionByDominantNormal(boundary, frame);
   EXPECT_TRUE(partition.layout.valid) << partition.layout.failedRule;
   if (!partition.layout.valid)
@@ -78,17 +72,6 @@ bool parameterize(const ht::TetrahedralizeResult& tets, bool search,
   return ok.ok;
 }
 
-bool parameterize(const std::string& path, int targetVertices, bool search,
-  const ht::BijectivityOptions& repairOptions, Repaired& out)
-{
-  ht::TetrahedralizeOptions tetOptions;
-  tetOptions.targetVertices = targetVertices;
-  ht::TetrahedralizeResult tets;
-  const ht::Status ok = ht::tetrahedralize(ht::testing::readObj(path), tetOptions, tets);
-  EXPECT_TRUE(ok.ok) << ok.message;
-  return ok.ok && parameterize(tets, search, repairOptions, out);
-}
-
 class BijectivityRealMesh : public ::testing::TestWithParam<std::tuple<const char*, int>>
 {
 };
@@ -107,7 +90,7 @@ TEST_P(BijectivityRealMesh, RepairLeavesTheMapOneToOne)
   const ht::Status ok = ht::tetrahedralize(ht::testing::readObj(path), tetOptions, tets);
   ASSERT_TRUE(ok.ok) << ok.message;
   Repaired r;
-  ASSERT_TRUE(parameterize(tets, false, {}, r));
+  ASSERT_TRUE(parameterize(tets, {}, r));
   const ht::BijectivityReport& report = r.report;
   const ht::MapQuality& before = report.qualityBefore;
   const ht::MapQuality& after = report.qualityAfter;
@@ -159,21 +142,3 @@ INSTANTIATE_TEST_SUITE_P(SharedData, BijectivityRealMesh,
         c = '_';
     return name + (std::get<1>(info.param) ? "_" + std::to_string(std::get<1>(info.param)) : "_default");
   });
-
-// Without the cluster stage (and the flips after it) max-planck keeps tets that no single
-// move can untangle: the stage is what brings it to zero (above).
-TEST(BijectivityStages, ClustersAreWhatUntanglesMaxPlanck)
-{
-  const std::string path = ht::testing::sharedMesh("max-planck.obj");
-  if (path.empty())
-    GTEST_SKIP() << "max-planck.obj not found in HT_SHARED_DATA_DIR (" << HT_SHARED_DATA_DIR << ")";
-  ht::BijectivityOptions noClusters;
-  noClusters.optimize = false; // the single moves and clusters of section 17
-  noClusters.clusterRounds = 0;
-  noClusters.flipRounds = 0;
-  Repaired r;
-  ASSERT_TRUE(parameterize(path, 0, false, noClusters, r));
-  std::printf("max-planck without the cluster stage: inverted %d -> %d\n", r.report.invertedBefore,
-    r.report.invertedAfter);
-  EXPECT_GT(r.report.invertedAfter, 0);
-}

@@ -30,28 +30,6 @@ Solid tetrahedralized(const ht::SurfaceMesh& surface, int targetVertices = 0)
   return { result.mesh, ht::extractBoundary(result.mesh).surface };
 }
 
-// The inverted tets plus outside vertices of the repaired map of one frame, computed here
-// independently of the search.
-int repairedScore(const Solid& solid, const Eigen::Matrix3d& frame)
-{
-  const ht::PartitionResult partition = ht::partitionByDominantNormal(solid.boundary, frame);
-  EXPECT_TRUE(partition.layout.valid);
-  ht::TetMesh mesh = solid.mesh;
-  std::vector<unsigned char> masks = ht::patchVertexMasks(solid.boundary, partition.patchOfTriangle);
-  ht::Triangles triangles = solid.boundary.triangles;
-  std::vector<int> labels = partition.patchOfTriangle;
-  ht::FlatElementReport flat;
-  EXPECT_TRUE(ht::splitFlatByConstruction(mesh, masks, triangles, labels, flat).ok);
-  ht::HarmonicForms forms;
-  EXPECT_TRUE(ht::solveHarmonicForms(mesh, masks, forms).ok);
-  ht::CuboidMap map;
-  EXPECT_TRUE(ht::integrateToCuboid(mesh, masks, forms, {}, map).ok);
-  ht::BijectivityReport report;
-  // The search's own ranking repair (FrameSearchOptions::rankingRepairOptions).
-  EXPECT_TRUE(ht::repairBijectivity(mesh, masks, map.scales, map.parameter, report,
-    ht::FrameSearchOptions::rankingRepairOptions()).ok);
-  return report.invertedAfter + report.outsideAfter;
-}
 }
 
 TEST(FrameSearch, TurnFrameComposesWithTheBase)
@@ -128,7 +106,7 @@ TEST(FrameSearch, FailsOnNoTurnsAndOnCancel)
   EXPECT_NE(cancelled.message.find("cancelled"), std::string::npos);
 }
 
-TEST(FrameSearch, FandiskBecomesOneToOne)
+TEST(FrameSearch, FandiskGetsAFrameThatFoldsLess)
 {
   const std::string path = ht::testing::sharedMesh("fandisk.obj");
   if (path.empty())
@@ -140,13 +118,11 @@ TEST(FrameSearch, FandiskBecomesOneToOne)
   const ht::Status ok = ht::searchFrame(solid.mesh, solid.boundary, principal, best, report);
   ASSERT_TRUE(ok.ok) << ok.message;
   const ht::FrameCandidate& chosen = report.candidates[size_t(report.best)];
-  std::printf("fandisk: chose turn (%g %g %g), %d inverted before repair, %d after; principal "
-              "frame %d before; %.1f s\n",
-    chosen.turn.x(), chosen.turn.y(), chosen.turn.z(), chosen.inverted, chosen.repairedInverted,
-    report.candidates[0].inverted, report.seconds);
-  EXPECT_EQ(chosen.repairedInverted + chosen.repairedOutside, 0);
-  // Recomputed outside the search, the chosen frame's repaired map is one to one and the
-  // principal frame's is not: the search is what makes the difference.
-  EXPECT_EQ(repairedScore(solid, best), 0);
-  EXPECT_GT(repairedScore(solid, principal), 0);
+  std::printf("fandisk: chose turn (%g %g %g), %d inverted before repair; principal frame %d; %.1f s\n",
+    chosen.turn.x(), chosen.turn.y(), chosen.turn.z(), chosen.inverted, report.candidates[0].inverted,
+    report.seconds);
+  // The principal frame folds most of all (2,639 tets measured); the chosen one far less,
+  // and nothing was repaired (repairTop = 0 by default).
+  EXPECT_LT(chosen.inverted + chosen.outside, (report.candidates[0].inverted + report.candidates[0].outside) / 4);
+  EXPECT_EQ(chosen.repairedInverted, -1);
 }
