@@ -149,22 +149,38 @@ void hessianEigensystem(const Eigen::Matrix3d& J, const Density& f, bool project
   }
 }
 
-// The boundary triangles' barrier in their face plane: f(J) = |J|_F^2 / (2 det J) +
-// lambda (det J^2 + 1) / (2 det J), +infinity for det J <= 0 (a triangle is never allowed
-// to fold, so no eps).
-Density density2(double I2, double D, double lambda, bool derivatives)
+// The boundary triangles' term in their face plane, regularized like the tets' (d = 2):
+// f(J) = (|J|_F^2 + lambda (det J^2 + 1)) / (2 chi(det J, eps)); at eps = 0 a barrier,
+// +infinity for det J <= 0.
+Density density2(double I2, double D, double eps, double lambda, bool derivatives)
 {
   Density f;
-  if (!(D > 0))
-    return f;
-  const double inv = 1.0 / D;
-  f.value = 0.5 * I2 * inv + 0.5 * lambda * (D * D + 1) * inv;
+  double chi, chi1, chi2;
+  if (eps <= 0)
+  {
+    if (!(D > 0))
+      return f;
+    chi = D;
+    chi1 = 1;
+    chi2 = 0;
+  }
+  else
+  {
+    const double r = std::sqrt(eps * eps + D * D);
+    chi = D >= 0 ? 0.5 * (D + r) : 0.5 * eps * eps / (r - D);
+    chi1 = chi / r;
+    chi2 = 0.5 * eps * eps / (r * r * r);
+  }
+  const double inv = 1.0 / chi;
+  const double g = I2 + lambda * (D * D + 1);
+  f.value = 0.5 * g * inv;
   if (!derivatives)
     return f;
   f.d2 = 0.5 * inv;
-  f.d3 = -0.5 * I2 * inv * inv + lambda * (0.5 - 0.5 * inv * inv);
-  f.d23 = -0.5 * inv * inv;
-  f.d33 = (I2 + lambda) * inv * inv * inv;
+  f.d3 = lambda * D * inv - 0.5 * g * chi1 * inv * inv;
+  f.d23 = -0.5 * chi1 * inv * inv;
+  f.d33 = lambda * inv - 2 * lambda * D * chi1 * inv * inv - 0.5 * g * chi2 * inv * inv +
+    g * chi1 * chi1 * inv * inv * inv;
   return f;
 }
 
@@ -406,7 +422,7 @@ public:
     for (const TriangleTerm& term : triangles_)
     {
       const Eigen::Matrix2d J = jacobianOf(term, x);
-      total += term.weight * density2(J.squaredNorm(), J.determinant(), options_.lambda, false).value;
+      total += term.weight * density2(J.squaredNorm(), J.determinant(), 0.0, options_.lambda, false).value;
     }
     if (minDet)
       *minDet = terms_.empty() ? 0 : *std::min_element(mins.begin(), mins.end());
@@ -572,11 +588,11 @@ public:
     {
       const TriangleTerm& term = triangles_[f];
       const Eigen::Matrix2d J = jacobianOf(term, x);
-      const Density d = density2(J.squaredNorm(), J.determinant(), options_.lambda, true);
+      const Density d = density2(J.squaredNorm(), J.determinant(), 0.0, options_.lambda, true);
       if (!std::isfinite(d.value))
         continue;
       Eigen::Matrix2d dF;
-      boundaryEnergyDensity(J, options_.lambda, &dF);
+      boundaryEnergyDensity(J, 0.0, options_.lambda, &dF);
       int local[6];
       for (int a = 0; a < 3; ++a)
       {
@@ -646,10 +662,10 @@ double mapEnergyDensity(const Eigen::Matrix3d& J, double eps, double lambda, Eig
   return f.value;
 }
 
-double boundaryEnergyDensity(const Eigen::Matrix2d& J, double lambda, Eigen::Matrix2d* dF,
+double boundaryEnergyDensity(const Eigen::Matrix2d& J, double eps, double lambda, Eigen::Matrix2d* dF,
   Eigen::Matrix4d* H, bool projected)
 {
-  const Density f = density2(J.squaredNorm(), J.determinant(), lambda, dF || H);
+  const Density f = density2(J.squaredNorm(), J.determinant(), eps, lambda, dF || H);
   if (!std::isfinite(f.value))
     return f.value;
   if (dF)
@@ -904,9 +920,11 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       }
       // Untangling that has not lowered the count of non-positive tets for a while is
       // stuck in this setting (e.g. a tet whose fold only the boundary can undo).
-      if (nonPositive < fewest)
+      // Progress: fewer non-positive tets, or a step that lowered the energy by a good
+      // share (a squeezed boundary relaxing before the tets can follow).
+      if (nonPositive < fewest || (accepted && (before - after) > options.progressDecrease * std::abs(before)))
       {
-        fewest = nonPositive;
+        fewest = std::min(fewest, nonPositive);
         lastGain = report.iterations;
       }
       else if (untangleOnly && report.iterations - lastGain >= options.stallIterations)
@@ -942,7 +960,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
     }
     return Status::success();
   };
-  if (report.iterationsToUntangle < 0)
+  if (report.iterationsToUntangle < 0 && options.holdBoundaryFirst)
   {
     const Status ok = run(held, -1, true, 0.0, 0.4);
     if (!ok)

@@ -29,10 +29,12 @@
 // when every boundary triangle stays positively oriented in its face (the boundary stays
 // one to one onto the cuboid's surface, so that positive tets make the whole map one to
 // one) and, where the phase asks, every tet stays positive. While the boundary slides its
-// triangles are in the energy too, as a barrier in their face plane:
-//   g(J2) = tr(J2^T J2) / (2 det J2) + lambda (det J2^2 + 1) / (2 det J2),
+// triangles are in the energy too, as a barrier in their face plane (the d = 2 energy at
+// eps = 0):
+//   g(J2) = (tr(J2^T J2) + lambda (det J2^2 + 1)) / (2 det J2),
 // J2 from the source triangle (its patch scaled to the face's area), weight
-// boundaryWeight in all, so that Newton's steps see the faces' walls.
+// boundaryWeight in all, so that Newton's steps see the faces' walls. (Regularized like
+// the tets, it let Newton aim through the walls and the line search cut every step.)
 //
 // Phases. (1) The interior untangled with the whole boundary held, by eps continuation
 // (Garanzha et al.): with D the least det J, eps_0 makes chi(D_0, eps_0) = initialChi;
@@ -75,10 +77,14 @@ struct MapOptimizationOptions
   // Weight of the boundary triangles' barrier in their faces (against the tets' total of
   // 1) while the boundary slides: it keeps Newton's steps off the faces' walls.
   double boundaryWeight = 0.1;
-  int stallIterations = 15;    // untangling steps without fewer non-positive tets that end a phase
+  // An untangling phase ends after stallIterations steps without progress: neither fewer
+  // non-positive tets nor an energy decrease of progressDecrease (relative) in a step.
+  int stallIterations = 15;
+  double progressDecrease = 1e-2;
   // Where tets stay inverted after phase (2): optimize the rest at the last eps (phase 3
   // with them allowed). Off, the map is returned as (2) left it: the caller flips first.
   bool polishTangled = true;
+  bool holdBoundaryFirst = false;// phase (1); off: the boundary slides from the start
 };
 
 struct MapOptimizationReport
@@ -117,8 +123,9 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
 double mapEnergyDensity(const Eigen::Matrix3d& J, double eps, double lambda,
   Eigen::Matrix3d* dF = nullptr, Eigen::Matrix<double, 9, 9>* H = nullptr, bool projected = true);
 
-// The boundary triangles' barrier g(J2) above (+infinity for det J2 <= 0), its gradient
-// and its Hessian on J2's entries in column-major order, for tests.
-double boundaryEnergyDensity(const Eigen::Matrix2d& J, double lambda, Eigen::Matrix2d* dF = nullptr,
-  Eigen::Matrix4d* H = nullptr, bool projected = true);
+// The d = 2 energy (tr(J2^T J2) + lambda (det J2^2 + 1)) / (2 chi(det J2, eps)); at eps = 0
+// the boundary triangles' barrier g(J2) above (det J2 <= 0: +infinity). Its gradient and
+// its Hessian on J2's entries in column-major order, for tests.
+double boundaryEnergyDensity(const Eigen::Matrix2d& J, double eps, double lambda,
+  Eigen::Matrix2d* dF = nullptr, Eigen::Matrix4d* H = nullptr, bool projected = true);
 }

@@ -117,32 +117,36 @@ TEST(MapEnergy, BoundaryBarrierMatchesFiniteDifferences)
   std::uniform_real_distribution<double> d(-0.6, 0.6);
   for (int trial = 0; trial < 40; ++trial)
   {
+    // Half the trials at eps = 0 (the barrier, J positive), half regularized (J of any sign).
+    const double eps = trial % 2 ? 0.3 : 0.0;
     Eigen::Matrix2d J;
     do
-      J << 1 + d(random), d(random), d(random), 1 + d(random);
-    while (J.determinant() < 0.05);
+      J << 1 + d(random), d(random), d(random), (trial % 4 == 1 ? -1 : 1) + d(random);
+    while (eps == 0 && J.determinant() < 0.05);
     Eigen::Matrix2d dF;
     Eigen::Matrix4d H;
-    ASSERT_TRUE(std::isfinite(ht::boundaryEnergyDensity(J, 1.0, &dF, &H, false)));
+    ASSERT_TRUE(std::isfinite(ht::boundaryEnergyDensity(J, eps, 1.0, &dF, &H, false)));
     const double h = 1e-6;
     for (int e = 0; e < 4; ++e)
     {
       Eigen::Matrix2d plus = J, minus = J, dPlus, dMinus;
       plus.data()[e] += h;
       minus.data()[e] -= h;
-      const double fd = (ht::boundaryEnergyDensity(plus, 1.0, &dPlus) - ht::boundaryEnergyDensity(minus, 1.0, &dMinus)) / (2 * h);
+      const double fd = (ht::boundaryEnergyDensity(plus, eps, 1.0, &dPlus) -
+                          ht::boundaryEnergyDensity(minus, eps, 1.0, &dMinus)) / (2 * h);
       EXPECT_NEAR(fd, dF.data()[e], 1e-5 * (1 + std::abs(fd)));
       for (int g = 0; g < 4; ++g)
         EXPECT_NEAR((dPlus.data()[g] - dMinus.data()[g]) / (2 * h), H(g, e), 1e-4 * (1 + std::abs(H(g, e))));
     }
     Eigen::Matrix4d P;
-    ht::boundaryEnergyDensity(J, 1.0, nullptr, &P, true);
+    ht::boundaryEnergyDensity(J, eps, 1.0, nullptr, &P, true);
     EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(P).eigenvalues().minCoeff(), -1e-9 * (1 + P.norm()));
   }
   Eigen::Matrix2d folded;
   folded << 1, 0, 0, -0.1;
-  EXPECT_TRUE(std::isinf(ht::boundaryEnergyDensity(folded, 1.0)));
-  EXPECT_NEAR(ht::boundaryEnergyDensity(Eigen::Matrix2d::Identity(), 1.0), 2.0, 1e-12);
+  EXPECT_TRUE(std::isinf(ht::boundaryEnergyDensity(folded, 0.0, 1.0)));
+  EXPECT_TRUE(std::isfinite(ht::boundaryEnergyDensity(folded, 0.1, 1.0)));
+  EXPECT_NEAR(ht::boundaryEnergyDensity(Eigen::Matrix2d::Identity(), 0.0, 1.0), 2.0, 1e-12);
 }
 
 TEST(MapEnergy, MinimalAtRotationsAndBarrierAtZeroVolume)
