@@ -6,6 +6,8 @@
 # target vertices; fandisk also with --frame search. Prints a markdown table
 # (BENCHMARKS.md, "Map optimization").
 #   bash bench/bijectivity.sh [OUTDIR [--table]]   (--table: only the table, from OUTDIR)
+# Each run is also checked by ../shared/measure/check_distortion.py and check_inverted.py
+# when that folder exists (their lines go to OUTDIR/measure.txt).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cli="$root/build/bin/harmonic-transfer"
@@ -16,10 +18,12 @@ mkdir -p "$out"
 runs=(
   "spot default" "mannequin default" "bunny default" "max-planck default" "armadillo default"
   "fandisk default" "fandisk default search"
-  "spot 15000" "bunny 15000" "max-planck 15000" "fandisk 15000 search"
-  "spot 40000" "bunny 40000" "max-planck 40000" "mannequin 40000" "fandisk 40000 search"
+  "spot 15000" "bunny 15000" "max-planck 15000" "fandisk 15000"
+  "spot 40000" "bunny 40000" "max-planck 40000" "mannequin 40000" "fandisk 40000"
   "spot 90000" "bunny 90000" "mannequin 90000" "max-planck 90000"
 )
+# BENCH_RUNS="mesh size[ frame];..." runs only those (e.g. "bunny default;spot 15000").
+if [ -n "${BENCH_RUNS:-}" ]; then IFS=';' read -r -a runs <<< "$BENCH_RUNS"; fi
 table() { # one row per run from its report.json
   /usr/bin/python3 - "$out" "${runs[@]}" <<'PY'
 import json, os, sys
@@ -51,5 +55,9 @@ for run in "${runs[@]}"; do
   [ "$size" != default ] && args+=(--target-vertices "$size")
   [ -n "${frame:-}" ] && args+=(--frame "$frame")
   "$cli" parameterize "${args[@]}" > /dev/null 2> "$dir.log" || echo "bench: $run failed: $(tail -1 "$dir.log")" >&2
+  if [ -d "$root/../shared/measure" ] && [ -f "$dir/volume.vtu" ]; then
+    echo "$run: $(/usr/bin/python3 "$root/../shared/measure/check_distortion.py" "$dir" || true);" \
+      "$(/usr/bin/python3 "$root/../shared/measure/check_inverted.py" "$dir/volume.vtu" || true)" >> "$out/measure.txt"
+  fi
 done
 table

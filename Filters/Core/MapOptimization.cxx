@@ -738,15 +738,15 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
   if (!boundaryPositive(x))
     return Status::failure("map optimization: the boundary is not one to one onto the cuboid's faces");
 
-  // Two phases: the interior untangled against the held boundary (Garanzha et al.'s
-  // setting; a free boundary would follow the folds outwards), then, from a map with
-  // every tet positive, the whole map with the boundary sliding, every step keeping
-  // every tet positive so that the boundary stays one to one along the way.
-  Optimizer held(mesh, masks, scales, options, true);
-  report.tets = held.termCount();
-  report.excludedTets = held.excludedCount();
+  // The phases of the header. The energy with the boundary sliding (its triangles in it)
+  // is the one reported before and after.
+  Optimizer sliding(mesh, masks, scales, options, false);
+  sliding.setTriangles(mesh.points, boundaryTriangles, patchOfTriangle, scales, options.boundaryWeight);
+  report.tets = sliding.termCount();
+  report.excludedTets = sliding.excludedCount();
+  report.freeVariables = sliding.freeCount();
   double minDet = 0;
-  report.energyBefore = held.energy(x, 0.0, &minDet, &report.nonPositiveBefore);
+  report.energyBefore = sliding.energy(x, 0.0, &minDet, &report.nonPositiveBefore);
   report.minJacobianBefore = minDet;
   const auto chiOf = [](double D, double eps) {
     const double r = std::sqrt(eps * eps + D * D);
@@ -962,20 +962,17 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
   };
   if (report.iterationsToUntangle < 0 && options.holdBoundaryFirst)
   {
+    Optimizer held(mesh, masks, scales, options, true);
     const Status ok = run(held, -1, true, 0.0, 0.4);
     if (!ok)
       return ok;
   }
   {
-    Optimizer sliding(mesh, masks, scales, options, false);
-    sliding.setTriangles(mesh.points, boundaryTriangles, patchOfTriangle, scales, options.boundaryWeight);
-    report.freeVariables = sliding.freeCount();
     int nonPositive = 0;
     sliding.energy(x, 0.0, &minDet, &nonPositive);
     if (nonPositive > 0 || !(minDet > 0))
     {
-      // What the held boundary leaves: the same untangling with the boundary sliding
-      // (the line search keeps it one to one).
+      // Untangling with the boundary sliding (the line search keeps it one to one).
       const Status ok = run(sliding, -1, true, 0.4, 0.6);
       if (!ok)
         return ok;

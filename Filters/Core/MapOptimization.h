@@ -36,18 +36,19 @@
 // boundaryWeight in all, so that Newton's steps see the faces' walls. (Regularized like
 // the tets, it let Newton aim through the walls and the line search cut every step.)
 //
-// Phases. (1) The interior untangled with the whole boundary held, by eps continuation
-// (Garanzha et al.): with D the least det J, eps_0 makes chi(D_0, eps_0) = initialChi;
-// after each Newton step sigma = max(1 - E_after / E_before, s), mu = (1 - sigma)
-// chi(D, eps), eps = 2 sqrt(mu (mu - D)) when D < mu (chi(D, eps) = mu then), else 0; s
-// starts at minimumSigma, doubles after each full step (up to 0.3) and falls back after a
-// shortened one. It ends when no tet is non-positive, or after stallIterations steps
-// without fewer. (2) Where tets stay non-positive, the same with the boundary sliding.
-// (3) From a map with every tet positive: eps = 0 (the barrier energy), boundary sliding,
-// no step may make a tet non-positive, until the energy's relative decrease stays below
-// tolerance for two steps. A map that is already positive starts at (3). Where tets stay
-// non-positive after (2) (report.stalled), with polishTangled (3) runs at the last eps
-// instead, no step adding a non-positive tet, so that the rest of the map is optimized all
+// Phases. (1) Untangling by eps continuation (Garanzha et al.): with D the least det J,
+// eps_0 makes chi(D_0, eps_0) = initialChi; after each Newton step sigma = max(1 -
+// E_after / E_before, s), mu = (1 - sigma) chi(D, eps), eps = 2 sqrt(mu (mu - D)) when
+// D < mu (chi(D, eps) = mu then), else 0; s starts at minimumSigma, doubles after each
+// full step (up to 0.3) and falls back after a shortened one. The boundary slides (with
+// holdBoundaryFirst it is held first, then slides where tets stay inverted). It ends when
+// no tet is non-positive, or after stallIterations steps without progress (fewer
+// non-positive tets, or a relative energy decrease of progressDecrease in a step).
+// (2) From a map with every tet positive: eps = 0 (the barrier energy), no step may make a
+// tet non-positive, until the energy's relative decrease stays below tolerance for two
+// steps. A map that is already positive starts at (2). (3) Where tets stay non-positive
+// after (1) (report.stalled), with polishTangled: (2) at the last eps instead, which stays
+// fixed, no step adding a non-positive tet, so that the rest of the map is optimized all
 // the same; should the last ones come free, the barrier energy takes over.
 //
 // With the environment variable HT_OPTIMIZE_TRACE set, each Newton step prints one line

@@ -3,10 +3,9 @@
 // partition, flat split, the three forms, integration, repair, in the principal frame
 // only (no frame search: docs/decisions.md section 25). Each run prints the inverted tets
 // and the distortion before and after. After the repair: no vertex outside the cuboid, no
-// folded boundary triangle, every patch vertex exactly on its face; on the organic meshes
-// no inverted or flat tet, a least volume ratio of 1e-3 and a p99 MIPS of at most 10 and
-// at most the harmonic map's. fandisk's principal frame does not untangle yet (section
-// 25, open points): there the test asks for fewer inverted tets than the harmonic map's.
+// folded boundary triangle, every patch vertex exactly on its face, no inverted or flat
+// tet and a least volume ratio of 1e-3; on the organic meshes also a p99 MIPS of at most
+// 10 and at most the harmonic map's (fandisk's is not yet: section 25, open points).
 // armadillo (95k vertices) is measured by bench/bijectivity.sh, not here: its run takes
 // minutes.
 #include "Bijectivity.h"
@@ -103,14 +102,14 @@ TEST_P(BijectivityRealMesh, RepairLeavesTheMapOneToOne)
   EXPECT_EQ(report.outsideAfter, 0);
   EXPECT_EQ(ht::countFoldedBoundaryTriangles(r.mesh, r.masks, r.parameter), 0);
   EXPECT_TRUE(report.kept);
-  if (name == "fandisk")
-    EXPECT_LT(report.invertedAfter, report.invertedBefore);
-  else
+  EXPECT_EQ(report.invertedAfter, 0);
+  EXPECT_EQ(report.flatAfter, 0);
+  EXPECT_TRUE(report.bijective);
+  EXPECT_GE(after.volumeRatioMin, 1e-3);
+  // fandisk's p99 MIPS (36.7 measured, the harmonic map's 24.4) is above both targets:
+  // the map issue keeps that open (docs/decisions.md section 25).
+  if (name != "fandisk")
   {
-    EXPECT_EQ(report.invertedAfter, 0);
-    EXPECT_EQ(report.flatAfter, 0);
-    EXPECT_TRUE(report.bijective);
-    EXPECT_GE(after.volumeRatioMin, 1e-3);
     EXPECT_LE(after.mipsP99, 10.0);
     EXPECT_LE(after.mipsP99, before.mipsP99);
   }

@@ -57,8 +57,12 @@ for key, want in serial.items():
         for field in ("points", "cells"):
             if got[field] != want[field]:
                 failures.append(f"{key}: {field} {got[field]} on rank 0, {want[field]} serial")
-        for name in ("u", "v", "w", "Checkerboard"):
-            if name in want and any(abs(a - b) > 1e-9 for a, b in zip(got.get(name, [9, 9]), want[name])):
+        # The optimized map (docs/decisions.md section 25) is converged, not exact: its
+        # interior positions agree to about 1e-7 between runs whose BLAS (CHOLMOD's
+        # factorization) uses other thread counts, as under mpiexec. u, v, w's ranges are
+        # the patches' fixed values.
+        for name, tol in (("u", 1e-9), ("v", 1e-9), ("w", 1e-9), ("Checkerboard", 1e-5)):
+            if name in want and any(abs(a - b) > tol for a, b in zip(got.get(name, [9, 9]), want[name])):
                 failures.append(f"{key}: {name} range {got.get(name)} on rank 0, {want[name]} serial")
     elif key == "sphere_boundary":
         # The pieces merged back into the serial surface: TetGen keeps it (-Y), so the
