@@ -6,8 +6,8 @@
 # target vertices; fandisk also with --frame search. Prints a markdown table
 # (BENCHMARKS.md, "Map optimization").
 #   bash bench/bijectivity.sh [OUTDIR [--table]]   (--table: only the table, from OUTDIR)
-# Each run is also checked by ../shared/measure/check_distortion.py and check_inverted.py
-# when that folder exists (their lines go to OUTDIR/measure.txt).
+# Each run is also checked by ../shared/measure/check_distortion.py, check_inverted.py and
+# check_hex.py (17^3 points) when that folder exists (their lines go to OUTDIR/measure.txt).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cli="$root/build/bin/harmonic-transfer"
@@ -57,7 +57,9 @@ for run in "${runs[@]}"; do
   "$cli" parameterize "${args[@]}" > /dev/null 2> "$dir.log" || echo "bench: $run failed: $(tail -1 "$dir.log")" >&2
   if [ -d "$root/../shared/measure" ] && [ -f "$dir/volume.vtu" ]; then
     echo "$run: $(/usr/bin/python3 "$root/../shared/measure/check_distortion.py" "$dir" || true);" \
-      "$(/usr/bin/python3 "$root/../shared/measure/check_inverted.py" "$dir/volume.vtu" || true)" >> "$out/measure.txt"
+      "$(/usr/bin/python3 "$root/../shared/measure/check_inverted.py" "$dir/volume.vtu" || true);" \
+      "$(PYTHONPATH="$root/build/lib/python3/dist-packages" /usr/bin/python3 \
+        "$root/../shared/measure/check_hex.py" "$dir/volume.vtu" 17 2>/dev/null | tail -n 1 || true)" >> "$out/measure.txt"
   fi
 done
 table

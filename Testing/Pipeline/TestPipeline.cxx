@@ -148,11 +148,13 @@ TEST_P(RealMesh, Parameterizes)
   ASSERT_NE(data, nullptr) << error;
   ParameterizeResult result;
   // The automatic partition gives a valid cube layout on every real mesh with the default
-  // options (TestPartitionRealMeshes checks rotated copies too). armadillo's map is the
-  // harmonic one here: its optimization (95k vertices) takes longer than a test may
-  // (BENCHMARKS.md, "Map optimization"); the other meshes run the optimized default.
+  // options (TestPartitionRealMeshes checks rotated copies too). The map is optimized
+  // through the filters on the two smallest meshes only: the optimization itself is
+  // tested on every mesh by TestBijectivityRealMeshes, and through the filters it took
+  // 50 s (max-planck) to 440 s (fandisk, loaded machine) more here; armadillo's takes
+  // minutes (BENCHMARKS.md, "Map optimization").
   ParameterizeOptions options;
-  options.enforceBijectivity = GetParam() != "armadillo";
+  options.enforceBijectivity = GetParam() == "bunny" || GetParam() == "spot";
   ASSERT_TRUE(parameterize(asSurface(data), nullptr, options, result, error)) << error;
   if (options.enforceBijectivity)
   {
