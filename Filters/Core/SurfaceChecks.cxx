@@ -1,7 +1,9 @@
 #include "SurfaceChecks.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -73,12 +75,35 @@ SurfaceTopology measureSurfaceTopology(const SurfaceMesh& surface)
   return topo;
 }
 
+Status checkFiniteCoordinates(const Points& points)
+{
+  if (points.allFinite())
+    return Status::success();
+  Eigen::Index first = -1, bad = 0;
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+    if (!points.row(i).allFinite())
+    {
+      first = first < 0 ? i : first;
+      ++bad;
+    }
+  int axis = 0;
+  while (std::isfinite(points(first, axis)))
+    ++axis;
+  std::ostringstream value;
+  value << "xyz"[axis] << " = " << points(first, axis);
+  if (bad == 1)
+    return Status::failure("point " + std::to_string(first) + " has a NaN or infinite coordinate (" +
+      value.str() + ")");
+  return Status::failure(std::to_string(bad) + " points have NaN or infinite coordinates, the first point " +
+    std::to_string(first) + " (" + value.str() + ")");
+}
+
 Status checkClosedGenusZero(const SurfaceMesh& surface, SurfaceTopology* topology)
 {
   if (surface.points.rows() == 0 || surface.triangles.rows() == 0)
     return Status::failure("the surface is empty (no points or no triangles)");
-  if (!surface.points.allFinite())
-    return Status::failure("the surface has NaN or infinite point coordinates");
+  if (const Status finite = checkFiniteCoordinates(surface.points); !finite)
+    return Status::failure("the surface: " + finite.message);
   if (surface.triangles.minCoeff() < 0 || surface.triangles.maxCoeff() >= surface.points.rows())
     return Status::failure("the surface has triangles with invalid point indices");
   const SurfaceTopology topo = measureSurfaceTopology(surface);

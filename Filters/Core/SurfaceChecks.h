@@ -22,6 +22,12 @@ struct SurfaceTopology
 
 SurfaceTopology measureSurfaceTopology(const SurfaceMesh& surface);
 
+// Fails when a point has a NaN or infinite coordinate, naming the first one and how many:
+// "point 5 has a NaN or infinite coordinate (x = nan)" or "3 points have NaN or infinite
+// coordinates, the first point 5 (x = nan)". The one check of finite coordinates: the
+// CLI's readers, prepareSurface and tetrahedralize all call it.
+Status checkFiniteCoordinates(const Points& points);
+
 // Fails with a one-line message naming the first problem: empty, non-finite
 // coordinates, bad indices, open, non-manifold, several components, genus > 0.
 Status checkClosedGenusZero(const SurfaceMesh& surface, SurfaceTopology* topology = nullptr);

@@ -164,14 +164,8 @@ Status prepareSurface(SurfaceMesh& surface, const SurfacePreparationOptions& opt
   report = SurfacePreparationReport();
   if (surface.points.rows() == 0 || surface.triangles.rows() == 0)
     return Status::failure("the surface is empty (no points or no triangles)");
-  if (!surface.points.allFinite())
-  {
-    long long bad = 0;
-    for (Eigen::Index i = 0; i < surface.points.rows(); ++i)
-      bad += !surface.points.row(i).allFinite();
-    return Status::failure("the surface has " + std::to_string(bad) +
-      " points with NaN or infinite coordinates");
-  }
+  if (const Status finite = checkFiniteCoordinates(surface.points); !finite)
+    return Status::failure("the surface: " + finite.message);
   // Exact predicates (here and in TetGen) square and cube coordinate differences: beyond
   // this they would overflow.
   constexpr double kLargestCoordinate = 1e30;
