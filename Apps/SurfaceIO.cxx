@@ -1,5 +1,12 @@
 #include "SurfaceIO.h"
 
+#include "MeshFileScan.h"
+#include "ObjText.h"
+#include "SurfaceChecks.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkOBJReader.h"
 #include "vtkPLYReader.h"
@@ -14,6 +21,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <sstream>
 
 namespace
 {
@@ -25,19 +33,134 @@ std::string extensionOf(const std::string& path)
   return ext;
 }
 
+// The first error a reader raises, without VTK's "ERROR: In file, line / vtkClass (0x..): ".
+struct ReaderError
+{
+  std::string text;
+  static void callback(vtkObject*, unsigned long, void* self, void* message)
+  {
+    auto* error = static_cast<ReaderError*>(self);
+    std::string line = message ? static_cast<const char*>(message) : "";
+    const size_t marker = line.find("): ");
+    if (marker != std::string::npos)
+      line = line.substr(marker + 3);
+    std::replace(line.begin(), line.end(), '\n', ' ');
+    while (!line.empty() && line.back() == ' ')
+      line.pop_back();
+    if (error->text.empty())
+      error->text = line;
+  }
+};
+
 template <typename Reader>
-vtkSmartPointer<vtkDataObject> run(const std::string& path)
+vtkSmartPointer<vtkDataObject> run(const std::string& path, std::string& error)
 {
   vtkNew<Reader> reader;
+  ReaderError failure;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetCallback(&ReaderError::callback);
+  observer->SetClientData(&failure);
+  reader->AddObserver(vtkCommand::ErrorEvent, observer);
   reader->SetFileName(path.c_str());
   reader->Update();
+  if (!failure.text.empty())
+  {
+    error = "the reader failed: " + failure.text;
+    return nullptr;
+  }
   return reader->GetOutputDataObject(0);
+}
+
+// The first cell of `cells` with fewer than minimumSize points or on a point the mesh does
+// not have, or "". firstId: the data set's id of its first cell.
+std::string checkCells(vtkCellArray* cells, vtkIdType firstId, vtkIdType points, int minimumSize,
+  const char* kind)
+{
+  auto it = vtk::TakeSmartPointer(cells->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    const vtkIdType cell = firstId + it->GetCurrentCellId();
+    if (n < minimumSize)
+      return "cell " + std::to_string(cell) + " is a " + kind + " of " + std::to_string(n) +
+        " points (at least " + std::to_string(minimumSize) + " needed)";
+    for (vtkIdType k = 0; k < n; ++k)
+      if (ids[k] < 0 || ids[k] >= points)
+        return "cell " + std::to_string(cell) + " refers to point " + std::to_string(ids[k]) +
+          ", not one of the " + std::to_string(points) + " points";
+  }
+  return "";
+}
+
+// What the readers let through: a point with a NaN or infinite coordinate (the core's one
+// check of it), a cell on a point the mesh does not have, a polygon of fewer than three
+// points. "" or the defect.
+std::string checkRead(vtkDataSet* set)
+{
+  const vtkIdType np = set->GetNumberOfPoints();
+  ht::Points points(np, 3);
+  for (vtkIdType i = 0; i < np; ++i)
+    set->GetPoint(i, &points(i, 0));
+  if (const ht::Status finite = ht::checkFiniteCoordinates(points); !finite)
+    return finite.message;
+  if (auto* poly = vtkPolyData::SafeDownCast(set))
+  {
+    const vtkIdType verts = poly->GetNumberOfVerts(), lines = poly->GetNumberOfLines();
+    std::string defect = checkCells(poly->GetVerts(), 0, np, 1, "vertex cell");
+    if (defect.empty())
+      defect = checkCells(poly->GetLines(), verts, np, 2, "line");
+    if (defect.empty())
+      defect = checkCells(poly->GetPolys(), verts + lines, np, 3, "polygon");
+    if (defect.empty())
+      defect = checkCells(poly->GetStrips(), verts + lines + poly->GetNumberOfPolys(), np, 3, "strip");
+    return defect;
+  }
+  if (auto* grid = vtkUnstructuredGrid::SafeDownCast(set))
+  {
+    if (!grid->GetCells())
+      return "";
+    for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      grid->GetCellPoints(c, n, ids);
+      const int type = grid->GetCellType(c);
+      const vtkIdType wanted = type == VTK_TETRA ? 4 : type == VTK_TRIANGLE ? 3 : 0;
+      if ((wanted && n != wanted) || (type == VTK_POLYGON && n < 3))
+        return "cell " + std::to_string(c) + " has " + std::to_string(n) + " points, wrong for its type";
+      for (vtkIdType k = 0; k < n; ++k)
+        if (ids[k] < 0 || ids[k] >= np)
+          return "cell " + std::to_string(c) + " refers to point " + std::to_string(ids[k]) +
+            ", not one of the " + std::to_string(np) + " points";
+    }
+  }
+  return "";
+}
+
+// The scan of the file's text or bytes for what its reader would take silently.
+ht::Status scanFile(const std::string& ext, const std::string& bytes)
+{
+  if (ext == "obj")
+  {
+    ht::SurfaceMesh ignored;
+    ht::ObjTextReport report;
+    return ht::parseObjText(bytes, ignored, report);
+  }
+  if (ext == "stl")
+    return ht::scanStl(bytes);
+  if (ext == "ply")
+    return ht::scanPly(bytes);
+  if (ext == "vtk")
+    return ht::scanLegacyVtk(bytes);
+  return ht::Status::success();
 }
 }
 
 vtkSmartPointer<vtkDataObject> readMesh(const std::string& path, std::string& error)
 {
-  std::ifstream probe(path);
+  std::ifstream probe(path, std::ios::binary);
   if (!probe)
   {
     error = "cannot open '" + path + "': no such file or not readable";
@@ -49,28 +172,41 @@ vtkSmartPointer<vtkDataObject> readMesh(const std::string& path, std::string& er
     return nullptr;
   }
   const std::string ext = extensionOf(path);
-  vtkSmartPointer<vtkDataObject> data;
-  if (ext == "obj")
-    data = run<vtkOBJReader>(path);
-  else if (ext == "stl")
-    data = run<vtkSTLReader>(path);
-  else if (ext == "ply")
-    data = run<vtkPLYReader>(path);
-  else if (ext == "vtp")
-    data = run<vtkXMLPolyDataReader>(path);
-  else if (ext == "vtk")
-    data = run<vtkPolyDataReader>(path);
-  else if (ext == "vtu")
-    data = run<vtkXMLUnstructuredGridReader>(path);
-  else
+  if (ext != "obj" && ext != "stl" && ext != "ply" && ext != "vtp" && ext != "vtk" && ext != "vtu")
   {
     error = "'" + path + "' has an unknown extension (use .obj, .stl, .ply, .vtp, .vtk or .vtu)";
     return nullptr;
   }
-  vtkDataSet* set = vtkDataSet::SafeDownCast(data);
-  if (!set || set->GetNumberOfPoints() == 0)
+  std::ostringstream bytes;
+  bytes << probe.rdbuf();
+  if (const ht::Status scanned = scanFile(ext, bytes.str()); !scanned)
   {
-    error = "'" + path + "' holds no mesh (no points could be read)";
+    error = "'" + path + "'" + (scanned.message.rfind("holds no mesh", 0) == 0 ? " " : ": ") +
+      scanned.message;
+    return nullptr;
+  }
+  vtkSmartPointer<vtkDataObject> data;
+  if (ext == "obj")
+    data = run<vtkOBJReader>(path, error);
+  else if (ext == "stl")
+    data = run<vtkSTLReader>(path, error);
+  else if (ext == "ply")
+    data = run<vtkPLYReader>(path, error);
+  else if (ext == "vtp")
+    data = run<vtkXMLPolyDataReader>(path, error);
+  else if (ext == "vtk")
+    data = run<vtkPolyDataReader>(path, error);
+  else
+    data = run<vtkXMLUnstructuredGridReader>(path, error);
+  vtkDataSet* set = vtkDataSet::SafeDownCast(data);
+  if (!error.empty() || !set || set->GetNumberOfPoints() == 0)
+  {
+    error = "'" + path + "' holds no mesh (" + (error.empty() ? "no points could be read" : error) + ")";
+    return nullptr;
+  }
+  if (const std::string defect = checkRead(set); !defect.empty())
+  {
+    error = "'" + path + "': " + defect;
     return nullptr;
   }
   return data;
