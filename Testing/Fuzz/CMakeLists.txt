@@ -4,7 +4,7 @@
 # the test fuzz.prepare_surface runs it for a bounded time (HT_FUZZ_SECONDS, default 60)
 # and is skipped, with a message, in other builds.
 include(GoogleTest)
-add_library(HarmonicTransferFuzzCheck STATIC PrepareSurfaceCheck.cxx)
+add_library(HarmonicTransferFuzzCheck STATIC PrepareSurfaceCheck.cxx ObjTokenMutator.cxx)
 target_link_libraries(HarmonicTransferFuzzCheck PUBLIC HarmonicTransfer::Core)
 target_include_directories(HarmonicTransferFuzzCheck PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 

@@ -29,7 +29,14 @@ std::string checkPrepareSurface(const std::string& text, std::string* outcome)
   ObjTextReport read;
   Status ok = parseObjText(text, surface, read);
   if (!ok)
-    return said = ok.message, messageProblem(ok);
+  {
+    said = ok.message;
+    if (ok.message.rfind("OBJ line ", 0) != 0 && ok.message.rfind("OBJ: ", 0) != 0)
+      return "a refused OBJ text does not name its line: " + ok.message;
+    return messageProblem(ok);
+  }
+  if (!surface.points.allFinite())
+    return "parseObjText accepted a NaN or infinite coordinate";
   const Eigen::Index inputPoints = surface.points.rows();
   const Eigen::Index inputTriangles = surface.triangles.rows();
 

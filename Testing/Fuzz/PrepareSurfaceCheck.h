@@ -9,7 +9,8 @@ namespace ht::fuzz
 {
 // Parses the text (parseObjText), prepares the surface (prepareSurface) and, when it is
 // accepted and small, meshes it (tetrahedralize). Returns "" when every promise held:
-// each failure has a one-line message; an accepted surface is closed, manifold, one
+// each failure has a one-line message, a refused text's names its line; a parsed
+// surface has finite coordinates; an accepted surface is closed, manifold, one
 // component, genus 0, outward, free of crossings, and maps back into the input; a mesh has
 // tets whose corners are its points. Otherwise returns the broken promise.
 // Options come from the text: a line "#largest" keeps the largest component, "#repair"

@@ -1,5 +1,7 @@
 // Every file of the fuzz corpus (the seeds and the inputs the fuzzer once broke on,
-// regression-*.obj) keeps the promises of PrepareSurfaceCheck.h, in every build.
+// regression-*.obj) keeps the promises of PrepareSurfaceCheck.h, in every build; so does
+// every text the fuzzer's OBJ-token mutation makes of the tetrahedron.
+#include "ObjTokenMutator.h"
 #include "PrepareSurfaceCheck.h"
 
 #include <gtest/gtest.h>
@@ -62,4 +64,36 @@ TEST(FuzzCorpus, SeedsReachEachOutcome)
   EXPECT_EQ(ht::fuzz::checkPrepareSurface(
               readText(HT_FUZZ_CORPUS_DIR "/tetrahedron-slashes-negative.obj"), &outcome), "");
   EXPECT_EQ(outcome, "meshed");
+}
+
+TEST(FuzzCorpus, NumberDefectsAreRefusedWithTheirLine)
+{
+  std::string outcome;
+  for (const char* seed : { "tetrahedron-nan.obj", "tetrahedron-overflow.obj", "tetrahedron-zero-index.obj" })
+  {
+    EXPECT_EQ(ht::fuzz::checkPrepareSurface(readText(std::string(HT_FUZZ_CORPUS_DIR) + "/" + seed), &outcome), "");
+    EXPECT_EQ(outcome.rfind("OBJ line ", 0), 0u) << seed << ": " << outcome;
+  }
+}
+
+TEST(ObjTokenMutator, ReplacesOneNumberReproduciblyAndKeepsThePromises)
+{
+  const std::string tetrahedron = readText(HT_FUZZ_CORPUS_DIR "/tetrahedron.obj");
+  int refused = 0, nonFinite = 0;
+  for (unsigned seed = 0; seed < 300; ++seed)
+  {
+    std::string text = tetrahedron, again = tetrahedron;
+    ASSERT_TRUE(ht::fuzz::mutateObjToken(text, seed));
+    ASSERT_TRUE(ht::fuzz::mutateObjToken(again, seed));
+    EXPECT_EQ(text, again) << "seed " << seed;
+    nonFinite += text.find("nan") != std::string::npos || text.find("inf") != std::string::npos ||
+      text.find("1e999") != std::string::npos;
+    std::string outcome;
+    EXPECT_EQ(ht::fuzz::checkPrepareSurface(text, &outcome), "") << text;
+    refused += outcome.rfind("OBJ line ", 0) == 0;
+  }
+  EXPECT_GT(nonFinite, 30);
+  EXPECT_GT(refused, 60);
+  std::string none = "# no numbers\n";
+  EXPECT_FALSE(ht::fuzz::mutateObjToken(none, 1));
 }
