@@ -100,6 +100,7 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
     tetrahedralize->SetCheckSelfIntersections(options.checkSelfIntersections);
     tetrahedralize->SetRepairSelfIntersections(options.repairSelfIntersections);
     tetrahedralize->SetTimeLimit(options.tetgenTimeLimit);
+    tetrahedralize->SetIgnoreMemoryEstimate(options.ignoreMemoryEstimate);
     const auto start = std::chrono::steady_clock::now();
     tetrahedralize->Update();
     result.secondsTetrahedralize = seconds(start);

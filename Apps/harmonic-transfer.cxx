@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <new>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -41,7 +42,7 @@ const char* const kUsage =
   "               [--patches FILE | --locked-patches FILE] [--largest-component]\n"
   "               [--repair-self-intersections]\n"
   "               [--no-self-intersection-check] [--tetgen-time-limit SECONDS]\n"
-  "               [--map optimized|harmonic] [--no-flat-split]\n"
+  "               [--map optimized|harmonic] [--no-flat-split] [--ignore-memory-estimate]\n"
   "      Tetrahedralizes a closed genus-0 surface (.obj .stl .ply .vtp .vtk, or a .vtu of\n"
   "      tetrahedra), partitions its boundary into six patches and computes the cuboid\n"
   "      map. Writes DIR/volume.vtu, DIR/cuboid.vtu, DIR/patches.vtp and DIR/report.json.\n"
@@ -60,9 +61,12 @@ const char* const kUsage =
   "      --locked-patches FILE: labels the automatic partition must keep, a .txt with one\n"
   "      label per input triangle (-1 free, 0..5 locked) or a surface file with a\n"
   "      LockedPatchId cell array.\n"
+  "      --ignore-memory-estimate: mesh even when the estimated peak memory of the size\n"
+  "      asked for exceeds the memory available (refused by default, with both figures).\n"
   "\n"
   "  transfer --source S --structure I --target T --output DIR [--frames N]\n"
   "           [--arap-iterations K] [--arap-weight W] [--target-vertices N]\n"
+  "           [--ignore-memory-estimate]\n"
   "      Carries the surface I inside S into T through the two cuboid maps (S and T:\n"
   "      surfaces, which are parameterized first, or volume.vtu files written by\n"
   "      parameterize), refines it as rigidly as possible and writes DIR/structure.vtp,\n"
@@ -201,7 +205,8 @@ int parameterizeCommand(int argc, char** argv)
   CommandLine args({ "input", "output", "target-vertices", "max-volume", "radius-edge", "min-dihedral", "frame", "patches",
                      "tetgen-time-limit", "frame-rotation", "locked-patches", "map" },
     { "no-preserve-surface", "largest-component", "repair-self-intersections",
-      "no-self-intersection-check", "enforce-bijectivity", "no-bijectivity-repair", "no-flat-split" });
+      "no-self-intersection-check", "enforce-bijectivity", "no-bijectivity-repair", "no-flat-split",
+      "ignore-memory-estimate" });
   std::string error;
   if (!args.parse(argc, argv, 2, error))
     return fail(error + "\n" + kUsage);
@@ -229,6 +234,7 @@ int parameterizeCommand(int argc, char** argv)
     return fail("--no-bijectivity-repair is --map harmonic; it cannot go with --map optimized");
   options.enforceBijectivity = mapKind == "optimized";
   options.splitFlatElements = !args.has("no-flat-split");
+  options.ignoreMemoryEstimate = args.has("ignore-memory-estimate");
   if (options.targetVertices < 0 || options.targetVertices > 100000000)
     return fail("--target-vertices must be between 0 and 100000000");
   options.preserveSurface = !args.has("no-preserve-surface");
@@ -361,7 +367,7 @@ int transferCommand(int argc, char** argv)
 {
   CommandLine args({ "source", "structure", "target", "output", "frames", "arap-iterations",
                      "arap-weight", "target-vertices" },
-    {});
+    { "ignore-memory-estimate" });
   std::string error;
   if (!args.parse(argc, argv, 2, error))
     return fail(error + "\n" + kUsage);
@@ -383,6 +389,7 @@ int transferCommand(int argc, char** argv)
     return fail("--arap-iterations must be between 0 and 1000");
   if (!(weight > 0))
     return fail("--arap-weight must be positive");
+  options.ignoreMemoryEstimate = args.has("ignore-memory-estimate");
 
   const auto start = std::chrono::steady_clock::now();
   vtkSmartPointer<vtkDataObject> structureData = readMesh(args.text("structure"), error);
@@ -510,11 +517,21 @@ int main(int argc, char** argv)
     return argc < 2 ? 1 : 0;
   }
   const std::string command = argv[1];
-  if (command == "parameterize")
-    return parameterizeCommand(argc, argv);
-  if (command == "transfer")
-    return transferCommand(argc, argv);
-  if (command == "bench")
-    return benchCommand(argc, argv);
+  // The memory estimate (MemoryEstimate.h) refuses sizes that cannot fit; an allocation
+  // that fails all the same (the estimate ignored, other programs' memory) ends here with
+  // a message, the output folder left as it was, rather than in std::terminate.
+  try
+  {
+    if (command == "parameterize")
+      return parameterizeCommand(argc, argv);
+    if (command == "transfer")
+      return transferCommand(argc, argv);
+    if (command == "bench")
+      return benchCommand(argc, argv);
+  }
+  catch (const std::bad_alloc&)
+  {
+    return fail("out of memory (an allocation failed): ask for fewer vertices (--target-vertices)");
+  }
   return fail("unknown command '" + command + "'\n" + kUsage);
 }

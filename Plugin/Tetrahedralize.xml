@@ -54,6 +54,10 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Seconds TetGen may run before the filter stops with an error (0: no limit).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="IgnoreMemoryEstimate" command="SetIgnoreMemoryEstimate" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Mesh even when the estimated peak memory of the size asked for exceeds the memory available. Off (the default), such a size is an error naming the estimate and the memory available, before TetGen runs.</Documentation>
+      </IntVectorProperty>
       <OutputPort name="Tetrahedra" index="0"/>
       <OutputPort name="Boundary" index="1"/>
       <Hints><ShowInMenu category="Harmonic Transfer"/></Hints>

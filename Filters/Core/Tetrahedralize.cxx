@@ -1,9 +1,12 @@
 #include "Tetrahedralize.h"
 
 #include "MapQuality.h"
+#include "MemoryEstimate.h"
+#include "SurfaceChecks.h"
 
 #include <tetgen.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +17,7 @@
 #include <csetjmp>
 #include <csignal>
 #include <mutex>
+#include <new>
 #include <setjmp.h>
 #include <signal.h>
 #include <thread>
@@ -29,7 +33,7 @@ std::string tetgenError(int code)
   switch (code)
   {
     case 1:
-      return "TetGen ran out of memory";
+      return "TetGen ran out of memory (ask for fewer vertices)";
     case 2:
       return "TetGen hit an internal error";
     case 3:
@@ -139,6 +143,10 @@ Status tetrahedralizeGuarded(tetgenbehavior& behavior, tetgenio& in, tetgenio& o
   {
     status = Status::failure(tetgenError(code));
   }
+  catch (const std::bad_alloc&)
+  {
+    status = Status::failure(tetgenError(1));
+  }
   catch (...)
   {
     status = Status::failure("TetGen failed");
@@ -217,13 +225,15 @@ double enclosedVolume(const SurfaceMesh& surface)
   return volume;
 }
 
-Status tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& options,
+namespace
+{
+Status tetrahedralizeChecked(const SurfaceMesh& surface, const TetrahedralizeOptions& options,
   TetrahedralizeResult& result)
 {
   if (surface.points.rows() < 4 || surface.triangles.rows() < 4)
     return Status::failure("the surface is empty or has fewer than 4 triangles");
-  if (!surface.points.allFinite())
-    return Status::failure("the surface has NaN or infinite coordinates");
+  if (const Status finite = checkFiniteCoordinates(surface.points); !finite)
+    return Status::failure("the surface: " + finite.message);
   {
     // TetGen merges points closer than 1e-8 of the bounding box (its -T tolerance) and
     // crashes on what the merge leaves (fuzzing: a tetrahedron with one vertex at 1e13).
@@ -253,6 +263,14 @@ Status tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& o
 
   const int surfaceVertices = int(surface.points.rows());
   const double volume = std::abs(result.surfaceVolume);
+  if (options.checkMemory)
+  {
+    const double vertices = options.maxVolume > 0
+      ? surfaceVertices + kVolumeBoundPerVertex * volume / options.maxVolume
+      : double(std::max(options.targetVertices, surfaceVertices));
+    if (Status fits = checkMemoryFits(vertices); !fits)
+      return fits;
+  }
   tetgenio out;
   auto run = [&](double bound) {
     std::shared_ptr<TetgenJob> job;
@@ -337,5 +355,20 @@ Status tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& o
     result.volumeBoundConstant =
       (out.numberofpoints - result.verticesWithoutBound) * result.volumeBound / volume;
   return Status::success();
+}
+}
+
+Status tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& options,
+  TetrahedralizeResult& result)
+{
+  try
+  {
+    return tetrahedralizeChecked(surface, options, result);
+  }
+  catch (const std::bad_alloc&)
+  {
+    result = TetrahedralizeResult();
+    return Status::failure("out of memory while meshing (an allocation failed); ask for fewer vertices");
+  }
 }
 }

@@ -22,6 +22,10 @@ struct TetrahedralizeOptions
   // Seconds one TetGen run may take (0: no limit). On timeout the call fails; TetGen cannot
   // be interrupted, so its thread runs on in the background until it ends.
   double timeLimitSeconds = 0;
+  // Refuse, before TetGen runs, a size whose estimated peak memory exceeds the memory
+  // available (MemoryEstimate.h). The size is the target, or for a volume bound the count
+  // it implies (N0 + k Vol / a, with N0 taken as the surface's vertex count).
+  bool checkMemory = true;
 };
 
 struct TetrahedralizeResult
@@ -39,8 +43,9 @@ struct TetrahedralizeResult
   std::string note;          // a remark for the user, e.g. a target below what the surface allows
 };
 
-// Fails with TetGen's reason (self-intersection, input error, ...) as a message;
-// TetGen's int exceptions never leave this function.
+// Fails with TetGen's reason (self-intersection, input error, ...) as a message, and with
+// the estimate when the mesh asked for would not fit in memory (checkMemory); TetGen's
+// int exceptions and a failed allocation (std::bad_alloc) never leave this function.
 Status tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& options,
   TetrahedralizeResult& result);
 

@@ -138,6 +138,7 @@ int vtkHTTetrahedralize::RequestData(
   options.minDihedralDegrees = this->MinDihedralAngle;
   options.preserveSurface = this->PreserveSurface;
   options.timeLimitSeconds = this->TimeLimit;
+  options.checkMemory = !this->IgnoreMemoryEstimate;
   ht::TetrahedralizeResult result;
   ok = ht::tetrahedralize(surface, options, result);
   if (!ok)
@@ -196,4 +197,5 @@ void vtkHTTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CheckSelfIntersections: " << this->CheckSelfIntersections << "\n";
   os << indent << "RepairSelfIntersections: " << this->RepairSelfIntersections << "\n";
   os << indent << "TimeLimit: " << this->TimeLimit << "\n";
+  os << indent << "IgnoreMemoryEstimate: " << this->IgnoreMemoryEstimate << "\n";
 }

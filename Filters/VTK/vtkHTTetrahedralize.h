@@ -14,7 +14,8 @@
  *
  * The mesh size comes from MaxVolume if set, else from TargetVertices (the volume bound
  * is derived from the shape's volume; the count reached is reported in the field data
- * and a warning when it misses by more than 30%).
+ * and a warning when it misses by more than 30%). A size whose estimated peak memory
+ * exceeds the memory available is refused before TetGen runs (IgnoreMemoryEstimate).
  */
 #ifndef vtkHTTetrahedralize_h
 #define vtkHTTetrahedralize_h
@@ -100,6 +101,15 @@ public:
   vtkGetMacro(TimeLimit, double);
   ///@}
 
+  ///@{
+  /// Mesh even when the estimated peak memory of the size asked for (TargetVertices, or
+  /// the count MaxVolume implies) exceeds the memory available (default off: such a size
+  /// is an error naming both figures; MemoryEstimate.h).
+  vtkSetMacro(IgnoreMemoryEstimate, bool);
+  vtkGetMacro(IgnoreMemoryEstimate, bool);
+  vtkBooleanMacro(IgnoreMemoryEstimate, bool);
+  ///@}
+
 protected:
   vtkHTTetrahedralize();
   ~vtkHTTetrahedralize() override = default;
@@ -116,6 +126,7 @@ protected:
   bool CheckSelfIntersections = true;
   bool RepairSelfIntersections = false;
   double TimeLimit = 0.0;
+  bool IgnoreMemoryEstimate = false;
 
 private:
   void FillBoundary(const ht::TetrahedralizeResult& result, const ht::SurfaceCleaning& cleaning,

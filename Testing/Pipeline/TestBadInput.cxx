@@ -96,3 +96,25 @@ TEST(BadInput, FiltersReportTheProblemAndStayUsable)
     EXPECT_GT(filter->GetOutput()->GetNumberOfCells(), 0) << "after " << c.file;
   }
 }
+
+TEST(BadInput, TetrahedralizeRefusesASizeThatCannotFit)
+{
+  vtkNew<vtkHTTetrahedralize> filter;
+  ErrorText errors;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetCallback(&ErrorText::callback);
+  observer->SetClientData(&errors);
+  filter->AddObserver(vtkCommand::ErrorEvent, observer);
+  vtkNew<vtkSphereSource> sphere;
+  filter->SetInputConnection(sphere->GetOutputPort());
+  EXPECT_FALSE(filter->GetIgnoreMemoryEstimate());
+  filter->SetTargetVertices(100000000);
+  EXPECT_EQ(filter->GetExecutive()->Update(), 0);
+  EXPECT_NE(errors.text.find("not enough memory: a mesh of about 100000000 vertices"), std::string::npos)
+    << errors.text;
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0);
+  errors.text.clear();
+  filter->SetTargetVertices(0);
+  EXPECT_EQ(filter->GetExecutive()->Update(), 1) << errors.text;
+  EXPECT_GT(filter->GetOutput()->GetNumberOfCells(), 0);
+}

@@ -38,6 +38,16 @@ print("cuboid bounds:", bounds)
 if not (bounds[1] > bounds[3] > bounds[5] > 0):
     failures.append(f"cuboid extents do not follow the ellipsoid's axes: {bounds}")
 
+# The memory guard: a size that cannot fit is refused before TetGen runs (the output
+# stays empty), and the property to go ahead anyway is there, off by default.
+huge = HTTetrahedralize(Input=scaled, TargetVertices=100000000)
+if huge.IgnoreMemoryEstimate != 0:
+    failures.append("IgnoreMemoryEstimate is on by default")
+huge.UpdatePipeline()
+if huge.GetDataInformation(0).GetNumberOfCells() != 0:
+    failures.append("a target of 100000000 vertices was meshed")
+Delete(huge)
+
 # Render: the solid sliced and coloured by u, the patches beside it, the cuboid volume-rendered.
 view = CreateView("RenderView")
 view.ViewSize = [900, 450]

@@ -1,0 +1,77 @@
+// The memory guard: an estimate that grows with the mesh, the memory available read from
+// the system, and a size that cannot fit refused before TetGen runs, with both figures.
+#include "MemoryEstimate.h"
+#include "Tetrahedralize.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+namespace
+{
+ht::SurfaceMesh cube()
+{
+  ht::SurfaceMesh s;
+  s.points.resize(8, 3);
+  s.points << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1;
+  s.triangles.resize(12, 3);
+  s.triangles << 0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6,
+    3, 0, 4, 3, 4, 7;
+  return s;
+}
+}
+
+TEST(MemoryEstimate, GrowsWithTheMeshAndReadsTheSystem)
+{
+  EXPECT_GT(ht::estimatedPeakBytes(0), 0);
+  EXPECT_GT(ht::estimatedPeakBytes(2e5), ht::estimatedPeakBytes(1e5));
+  // The measured figure: a few kB per vertex (docs/decisions.md, section 26).
+  const double perVertex = (ht::estimatedPeakBytes(2e6) - ht::estimatedPeakBytes(1e6)) / 1e6;
+  EXPECT_GT(perVertex, 1e3);
+  EXPECT_LT(perVertex, 1e4);
+#ifdef __linux__
+  EXPECT_GT(ht::availableMemoryBytes(), 0);
+#endif
+  EXPECT_TRUE(ht::checkMemoryFits(1000));
+}
+
+TEST(MemoryEstimate, RefusesWhatCannotFit)
+{
+  if (ht::availableMemoryBytes() < 0)
+    GTEST_SKIP() << "the memory available cannot be read here";
+  const ht::Status status = ht::checkMemoryFits(1e12);
+  ASSERT_FALSE(status.ok);
+  for (const char* part : { "not enough memory", "1000000000000 vertices", "GB", "available",
+         "ignore the memory estimate" })
+    EXPECT_NE(status.message.find(part), std::string::npos) << part << " not in: " << status.message;
+  EXPECT_EQ(status.message.find('\n'), std::string::npos);
+}
+
+TEST(MemoryEstimate, TetrahedralizeRefusesBeforeMeshing)
+{
+  if (ht::availableMemoryBytes() < 0)
+    GTEST_SKIP() << "the memory available cannot be read here";
+  ht::TetrahedralizeOptions options;
+  options.targetVertices = 2000000000;
+  ht::TetrahedralizeResult result;
+  const auto start = std::chrono::steady_clock::now();
+  ht::Status status = ht::tetrahedralize(cube(), options, result);
+  ASSERT_FALSE(status.ok);
+  EXPECT_NE(status.message.find("not enough memory"), std::string::npos) << status.message;
+  EXPECT_EQ(result.runs, 0);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+
+  // A volume bound implies a count too: 1e-12 of the unit cube's volume is far beyond.
+  options = ht::TetrahedralizeOptions();
+  options.maxVolume = 1e-12;
+  status = ht::tetrahedralize(cube(), options, result);
+  ASSERT_FALSE(status.ok);
+  EXPECT_NE(status.message.find("not enough memory"), std::string::npos) << status.message;
+
+  // A small mesh is not refused, and checkMemory off leaves the guard out.
+  options = ht::TetrahedralizeOptions();
+  options.targetVertices = 100;
+  EXPECT_TRUE(ht::tetrahedralize(cube(), options, result)) << status.message;
+  options.checkMemory = false;
+  EXPECT_TRUE(ht::tetrahedralize(cube(), options, result));
+}
