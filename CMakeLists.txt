@@ -19,10 +19,17 @@ option(HT_BUILD_BENCH "Build the timing programs of bench/ (solver_bench; not te
 set(HT_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder with the real test meshes (tests using them are skipped when it is absent)")
 
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+# Where things go below the install prefix. The installed tree finds its own parts
+# relative to where they are ($ORIGIN run paths, the package config's own folder), so it
+# can be moved as a whole.
+set(HT_INSTALL_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}/HarmonicTransfer")
+set(HT_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/HarmonicTransfer")
+set(HT_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/HarmonicTransfer")
 
 # -DHT_SANITIZE=address,undefined builds everything of ours with those sanitizers
 # (run the core tests of such a build: ParaView's own libraries are not instrumented).
@@ -39,7 +46,6 @@ if (HT_BUILD_FUZZERS)
 endif ()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 find_package(TetGen REQUIRED)
 find_package(Cholmod)
 
@@ -58,3 +64,11 @@ endif ()
 if (HT_BUILD_PARAVIEW)
   include(HTParaView)
 endif ()
+
+# The demo state and scripts with the small meshes they read, so that an installed tree
+# can run them: LoadState(".../examples/demo_pipeline.pvsm", data_directory=".../Data").
+install(DIRECTORY examples Data DESTINATION "${HT_INSTALL_DATADIR}" COMPONENT examples
+  PATTERN "__pycache__" EXCLUDE)
+install(FILES README.md LICENSE DESTINATION "${CMAKE_INSTALL_DOCDIR}" COMPONENT runtime)
+
+include(HTPackageConfig)

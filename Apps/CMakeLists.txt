@@ -20,3 +20,8 @@ target_link_libraries(HarmonicTransferApp PUBLIC
 
 add_executable(harmonic-transfer harmonic-transfer.cxx Bench.cxx)
 target_link_libraries(harmonic-transfer PRIVATE HarmonicTransferApp)
+
+# The installed program finds our libraries relative to itself.
+file(RELATIVE_PATH ht_bin_to_lib "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(harmonic-transfer PROPERTIES INSTALL_RPATH "$ORIGIN/${ht_bin_to_lib}")
+install(TARGETS harmonic-transfer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)

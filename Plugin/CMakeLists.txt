@@ -16,6 +16,5 @@ paraview_add_plugin(HarmonicTransfer
 # The colour-map presets ship next to the plugin library; ParaView has no way for a plugin
 # to register presets itself, so users import the file once (examples/ht_presets.py, or
 # the Choose Preset dialog's Import button); see docs/filters.md.
-set(ht_plugin_dir "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-plugins/HarmonicTransfer")
-configure_file(HTColorMaps.json "${ht_plugin_dir}/HTColorMaps.json" COPYONLY)
-install(FILES HTColorMaps.json DESTINATION "${CMAKE_INSTALL_LIBDIR}/paraview-plugins/HarmonicTransfer")
+configure_file(HTColorMaps.json "${CMAKE_BINARY_DIR}/${HT_PLUGIN_DESTINATION}/HTColorMaps.json" COPYONLY)
+install(FILES HTColorMaps.json DESTINATION "${HT_PLUGIN_DESTINATION}" COMPONENT paraview_plugins)

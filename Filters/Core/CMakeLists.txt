@@ -3,8 +3,11 @@ file(GLOB HT_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cxx")
 add_library(HarmonicTransferCore SHARED ${HT_CORE_SOURCES})
 add_library(HarmonicTransfer::Core ALIAS HarmonicTransferCore)
 target_include_directories(HarmonicTransferCore PUBLIC
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  "$<INSTALL_INTERFACE:${HT_INSTALL_INCLUDEDIR}>")
 target_link_libraries(HarmonicTransferCore PUBLIC Eigen3::Eigen PRIVATE TetGen::TetGen)
+# The headers use C++17; consumers of the installed library get it from the target.
+target_compile_features(HarmonicTransferCore PUBLIC cxx_std_17)
 if (Cholmod_FOUND)
   target_link_libraries(HarmonicTransferCore PRIVATE Cholmod::Cholmod)
   target_compile_definitions(HarmonicTransferCore PRIVATE HT_HAVE_CHOLMOD)
@@ -27,7 +30,9 @@ if (HT_USE_HYPRE)
     message(STATUS "hypre or MPI not found: Dirichlet solves use CHOLMOD / Eigen only")
   endif ()
 endif ()
-set_target_properties(HarmonicTransferCore PROPERTIES OUTPUT_NAME HarmonicTransferCore)
+set_target_properties(HarmonicTransferCore PROPERTIES
+  OUTPUT_NAME HarmonicTransferCore
+  EXPORT_NAME Core)
 
 # CGAL (Debian libcgal-dev, header-only with Boost, GMP, MPFR) for the optional
 # self-intersection repair. Only SelfIntersectionRepair.cxx includes it: CGAL headers
@@ -48,3 +53,12 @@ if (HT_USE_CGAL)
     message(STATUS "CGAL, Boost, GMP or MPFR not found: no self-intersection repair")
   endif ()
 endif ()
+
+# Installed for find_package(HarmonicTransfer) (cmake/HTPackageConfig.cmake). The headers
+# include each other by bare name, so they stay together in one folder.
+file(GLOB HT_CORE_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+install(TARGETS HarmonicTransferCore EXPORT HarmonicTransferTargets
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT runtime
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT development
+  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)
+install(FILES ${HT_CORE_HEADERS} DESTINATION "${HT_INSTALL_INCLUDEDIR}" COMPONENT development)
