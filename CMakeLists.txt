@@ -72,3 +72,4 @@ install(DIRECTORY examples Data DESTINATION "${HT_INSTALL_DATADIR}" COMPONENT ex
 install(FILES README.md LICENSE DESTINATION "${CMAKE_INSTALL_DOCDIR}" COMPONENT runtime)
 
 include(HTPackageConfig)
+include(HTPackaging)
