@@ -45,6 +45,9 @@ def build(data, vertices, view_size=(1200, 450)):
                            Target=simple.OutputPort(target, 0), Structure=transfer, NumberOfFrames=11)
 
     view = simple.CreateView("RenderView")
+    # pvpython puts no view in a layout by itself; without one the saved state loads in the
+    # GUI with its view nowhere on screen.
+    simple.AssignViewToLayout(view)
     view.ViewSize = list(view_size)
     view.OrientationAxesVisibility = 0
     view.UseColorPaletteForBackground = 0
