@@ -1,23 +1,32 @@
 #!/usr/bin/env bash
-# Starts the real ParaView GUI under Xvfb with the plugin on PV_PLUGIN_PATH and runs
-# gui_pipeline.py inside it.
+# Starts the real ParaView GUI under Xvfb with the plugin on PV_PLUGIN_PATH and runs a
+# script inside it (gui_pipeline.py unless a third argument names another one here).
+#   run_gui_test.sh PLUGIN_DIR OUT_DIR [SCRIPT]
 set -u
 plugin_dir="$1"
 out_dir="$2"
+script="${3:-gui_pipeline.py}"
+here="$(cd "$(dirname "$0")" && pwd)"
 mkdir -p "$out_dir"
 result="$out_dir/gui_result.txt"
 rm -f "$result"
 export PV_PLUGIN_PATH="$plugin_dir"
+export HT_PLUGIN="$plugin_dir/HarmonicTransfer.so"
+export HT_SOURCE_DIR="$here/../.."
 export HT_GUI_RESULT="$result"
-export HT_GUI_SCREENSHOT="$out_dir/gui_pipeline.png"
+export HT_GUI_SCREENSHOT="$out_dir/${script%.py}.png"
 # A fresh settings folder, so the user's own ParaView settings do not interfere.
 export HOME="$out_dir/home"
 mkdir -p "$HOME"
-timeout 300 xvfb-run -a -s "-screen 0 1280x1024x24" paraview --script="$(dirname "$0")/gui_pipeline.py" --exit \
+# --dr: ParaView reads no settings, and so does not open its Welcome dialog, which 5.11
+# shows on a fresh profile from a timer; the dialog is modal, and a script that loads a
+# state (LoadState first deletes the views, which runs the event loop) waits for it to be
+# closed (docs/troubleshooting.md).
+timeout 300 xvfb-run -a -s "-screen 0 1280x1024x24" paraview --dr --script="$here/$script" --exit \
   >"$out_dir/gui_stdout.txt" 2>&1
 status=$?
 if [ ! -f "$result" ]; then
-  echo "the GUI script did not run (paraview exit status $status):"
+  echo "the GUI script did not run to its end (paraview exit status $status, 124: timed out):"
   tail -n 30 "$out_dir/gui_stdout.txt"
   exit 1
 fi

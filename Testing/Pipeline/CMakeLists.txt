@@ -110,7 +110,10 @@ if (HT_BUILD_PLUGIN AND HT_PVPYTHON AND HT_XVFB_RUN)
     add_test(NAME gui.paraview_app
       COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/GUI/run_gui_test.sh"
         "$<TARGET_FILE_DIR:HarmonicTransfer>" "${CMAKE_BINARY_DIR}/Testing/Temporary/gui")
-    set_tests_properties(gui.paraview_app PROPERTIES LABELS gui TIMEOUT 400 RESOURCE_LOCK xserver)
+    add_test(NAME gui.demo_state
+      COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/GUI/run_gui_test.sh"
+        "$<TARGET_FILE_DIR:HarmonicTransfer>" "${CMAKE_BINARY_DIR}/Testing/Temporary/gui_state" gui_load_state.py)
+    set_tests_properties(gui.paraview_app gui.demo_state PROPERTIES LABELS gui TIMEOUT 400 RESOURCE_LOCK xserver)
   endif ()
 elseif (HT_BUILD_PLUGIN)
   message(WARNING "pvpython or xvfb-run not found: the Python tests are not added")
