@@ -17,7 +17,7 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION "science")
 set(CPACK_DEBIAN_PACKAGE_LICENSE "AGPL-3.0-or-later")
 # dpkg-shlibdeps finds the Debian packages of the libraries we link (ParaView's VTK,
-# TetGen, SuiteSparse, hypre); our own libraries are in the package itself.
+# TetGen, SuiteSparse, hypre); our own, which the package carries, it finds in the build.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS
   "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
@@ -26,6 +26,7 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS
 if (HT_BUILD_PLUGIN)
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3-paraview")
 endif ()
+# Only C++ users of the installed headers need Eigen.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libeigen3-dev")
 set(CPACK_STRIP_FILES ON)
 # The install destinations are fixed when CMake configures; a package made from a build
