@@ -48,26 +48,31 @@ struct Density
   double d2 = 0, d3 = 0, d23 = 0, d33 = 0;
 };
 
+// chi(D, eps) and its first two derivatives in D; eps <= 0 gives chi = D, false for D <= 0
+// (the barrier's infinity).
+bool regularizedDeterminant(double D, double eps, double& chi, double& chi1, double& chi2)
+{
+  if (eps <= 0)
+  {
+    chi = D;
+    chi1 = 1;
+    chi2 = 0;
+    return D > 0;
+  }
+  const double r = std::sqrt(eps * eps + D * D);
+  // For D < 0 the sum (D + r) cancels; the equal form eps^2 / (2 (r - D)) does not.
+  chi = D >= 0 ? 0.5 * (D + r) : 0.5 * eps * eps / (r - D);
+  chi1 = chi / r;
+  chi2 = 0.5 * eps * eps / (r * r * r);
+  return true;
+}
+
 Density density(double I2, double D, double eps, double lambda, bool derivatives)
 {
   Density f;
   double chi, chi1, chi2;
-  if (eps <= 0)
-  {
-    if (!(D > 0))
-      return f;
-    chi = D;
-    chi1 = 1;
-    chi2 = 0;
-  }
-  else
-  {
-    const double r = std::sqrt(eps * eps + D * D);
-    // For D < 0 the sum (D + r) cancels; the equal form eps^2 / (2 (r - D)) does not.
-    chi = D >= 0 ? 0.5 * (D + r) : 0.5 * eps * eps / (r - D);
-    chi1 = chi / r;
-    chi2 = 0.5 * eps * eps / (r * r * r);
-  }
+  if (!regularizedDeterminant(D, eps, chi, chi1, chi2))
+    return f;
   const double a = 1.0 / std::cbrt(chi * chi); // chi^(-2/3)
   const double inv = 1.0 / chi;
   const double vol = D * D + 1;
@@ -156,21 +161,8 @@ Density density2(double I2, double D, double eps, double lambda, bool derivative
 {
   Density f;
   double chi, chi1, chi2;
-  if (eps <= 0)
-  {
-    if (!(D > 0))
-      return f;
-    chi = D;
-    chi1 = 1;
-    chi2 = 0;
-  }
-  else
-  {
-    const double r = std::sqrt(eps * eps + D * D);
-    chi = D >= 0 ? 0.5 * (D + r) : 0.5 * eps * eps / (r - D);
-    chi1 = chi / r;
-    chi2 = 0.5 * eps * eps / (r * r * r);
-  }
+  if (!regularizedDeterminant(D, eps, chi, chi1, chi2))
+    return f;
   const double inv = 1.0 / chi;
   const double g = I2 + lambda * (D * D + 1);
   f.value = 0.5 * g * inv;
