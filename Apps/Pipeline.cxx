@@ -101,6 +101,7 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
     tetrahedralize->SetRepairSelfIntersections(options.repairSelfIntersections);
     tetrahedralize->SetTimeLimit(options.tetgenTimeLimit);
     tetrahedralize->SetIgnoreMemoryEstimate(options.ignoreMemoryEstimate);
+    tetrahedralize->SetEstimateForOptimizedMap(options.enforceBijectivity ? 1 : 0);
     const auto start = std::chrono::steady_clock::now();
     tetrahedralize->Update();
     result.secondsTetrahedralize = seconds(start);
@@ -156,6 +157,7 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
     vtkNew<vtkHTCuboidMap> cuboid;
     cuboid->SetInputConnection(forms->GetOutputPort());
     cuboid->SetEnforceBijectivity(options.enforceBijectivity);
+    cuboid->SetIgnoreMemoryEstimate(options.ignoreMemoryEstimate);
     if (!run(cuboid, "cuboid map", out.secondsCuboid))
       return false;
     out.volume = vtkUnstructuredGrid::SafeDownCast(cuboid->GetOutputDataObject(0));

@@ -21,7 +21,11 @@
       </IdTypeVectorProperty>
       <IntVectorProperty name="EnforceBijectivity" command="SetEnforceBijectivity" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Repair the folds of the harmonic map (on by default): the boundary is made one to one onto the cuboid's surface (patch vertices stay in their face, border vertices on their cuboid edge), then the interior is untangled vertex by vertex. The repaired map is kept only when it has fewer inverted tetrahedra plus vertices outside the cuboid. It does not always reach zero: the field data "InvertedTetrahedra" and "Bijective" say what is left, and the figures before the repair are kept ("InvertedBeforeRepair", ...).</Documentation>
+        <Documentation>Optimize the harmonic map into a one-to-one map with bounded distortion (on by default): the boundary is made one to one onto the cuboid's surface (patch vertices stay in their face, border vertices on their cuboid edge), then the whole map is optimized by a foldover-free energy, with topological flips where no positions untangle a tetrahedron. The field data "InvertedTetrahedra", "NumericallyFlat" and "Bijective" say what is left, and the harmonic map's figures are kept ("InvertedBeforeRepair", "MIPSP99Harmonic", ...). Off: the paper's harmonic map as it is.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="IgnoreMemoryEstimate" command="SetIgnoreMemoryEstimate" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Optimize even when the estimated peak memory of the optimization exceeds the memory available. Off (the default), such a mesh is an error naming the estimate (and the harmonic map's) and the memory available, before the optimization starts.</Documentation>
       </IntVectorProperty>
       <OutputPort name="Solid" index="0"/>
       <OutputPort name="Cuboid" index="1"/>

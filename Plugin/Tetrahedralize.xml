@@ -58,6 +58,13 @@
         <BooleanDomain name="bool"/>
         <Documentation>Mesh even when the estimated peak memory of the size asked for exceeds the memory available. Off (the default), such a size is an error naming the estimate and the memory available, before TetGen runs.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="EstimateForOptimizedMap" command="SetEstimateForOptimizedMap" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Optimized map"/>
+          <Entry value="0" text="Harmonic map"/>
+        </EnumerationDomain>
+        <Documentation>The map the memory estimate is for: the optimized map (the default, what Cuboid Map computes with Enforce Bijectivity on) needs several times the memory of the harmonic map, more so on larger meshes.</Documentation>
+      </IntVectorProperty>
       <OutputPort name="Tetrahedra" index="0"/>
       <OutputPort name="Boundary" index="1"/>
       <Hints><ShowInMenu category="Harmonic Transfer"/></Hints>

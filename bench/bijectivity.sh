@@ -10,8 +10,8 @@
 # check_hex.py (17^3 points) when that folder exists (their lines go to OUTDIR/measure.txt).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cli="$root/build/bin/harmonic-transfer"
-data="$root/../shared/data"
+cli="${BENCH_CLI:-$root/build/bin/harmonic-transfer}"  # BENCH_CLI: e.g. an installed copy
+data="${BENCH_DATA:-$root/../shared/data}"  # BENCH_DATA: another folder of .obj surfaces
 out="${1:-$root/bench/results/bijectivity}"
 mkdir -p "$out"
 [ -d "$data" ] || { echo "bench: $data is absent"; exit 1; }

@@ -2,9 +2,9 @@
 # The sanitizer run of scripts/test.sh (docs/decisions.md, "Sanitizers and fuzzing"):
 # builds into build-asan with AddressSanitizer + UndefinedBehaviorSanitizer (no ParaView
 # plugin or Python wrapping: the CLI and the filters only), runs every test but those on
-# the larger real meshes (bunny, the smallest, stays for the partition, the scan repair and
-# the CLI's parameterize test; its map-optimization tests, about 20 s each in Release,
-# are left out with the others: they took minutes under the sanitizers), and fails on any
+# the real meshes (bunny, the smallest, stays for the partition and the scan repair; its
+# parameterization and map-optimization tests, about 20 s each in Release, are left out
+# with the others: they took minutes under the sanitizers), and fails on any
 # sanitizer report, even one a test tolerated. With clang and
 # libFuzzer it also builds the fuzzer and runs it on 3000 inputs from seed 1 (HT_FUZZ_RUNS).
 set -euo pipefail
@@ -44,7 +44,11 @@ export HT_FUZZ_RUNS="${HT_FUZZ_RUNS-3000}"
 export HT_FUZZ_SECONDS="${HT_FUZZ_SECONDS:-60}"
 cd "$build"
 status=0
-skip='armadillo|mannequin|[Ff]andisk|[Mm]ax.?[Pp]lanck|spot|^Transfer[.]RealMesh|BijectivityRealMesh|frame_given_bunny|bijectivity_repair'
+# Left out as well: the CLI's end-to-end runs that repeat the parameterization the core and
+# pipeline tests already run under the sanitizers (progress_line, bench_smoke, frame_given_*,
+# parameterize_bunny and the pipeline's bunny took 2-6 minutes each here, about 18 minutes of
+# the 31 of CI's run of 2026-12-20). They check formats and options, not memory.
+skip='armadillo|mannequin|[Ff]andisk|[Mm]ax.?[Pp]lanck|spot|Parameterizes/.bunny|parameterize_bunny|^Transfer[.]RealMesh|BijectivityRealMesh|bijectivity_repair|progress_line|bench_smoke|frame_given'
 ctest --output-on-failure -j 2 --timeout 900 -E "$skip" || status=$?
 echo "test-sanitizers: tests ran in $(($(date +%s) - built)) s"
 if [ -n "$(ls -A "$reports")" ]; then

@@ -3,6 +3,7 @@
 #include "BoundarySurface.h"
 #include "CotangentStiffness.h"
 #include "HarmonicSolve.h"
+#include "MemoryEstimate.h"
 #include "TetFlips.h"
 #include "TetGeometry.h"
 
@@ -30,6 +31,9 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
 {
   const auto start = std::chrono::steady_clock::now();
   report = {};
+  if (options.checkMemory)
+    if (Status fits = checkMemoryFits(double(mesh.points.rows()), MapKind::Optimized); !fits)
+      return fits;
   // Seconds since t, for the report's per-step timings.
   const auto since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();

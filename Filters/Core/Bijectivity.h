@@ -27,6 +27,9 @@ struct BijectivityOptions
   // each round followed by the optimization again; 0 keeps the mesh as it is.
   FlipOptions flips;
   int flipRounds = 2;
+  // Refuse, before anything is optimized, a mesh whose estimated peak memory with the
+  // optimized map exceeds the memory available (MemoryEstimate.h).
+  bool checkMemory = true;
 };
 
 struct BijectivityReport
@@ -59,8 +62,8 @@ int countOutsideCuboid(const Points& parameter, const Eigen::Vector3d& scales);
 // c0, c1, c2 > 0; parameter: #V by 3, the map, repaired in place.
 // A map that stays tangled is not a failure: report.bijective is false. The repaired
 // positions replace parameter only when report.kept; otherwise parameter is unchanged.
-// Fails on malformed input, a layout the boundary stage cannot work with, or
-// cancellation.
+// Fails on malformed input, a layout the boundary stage cannot work with, a mesh too
+// large for the memory available (checkMemory), or cancellation.
 // mesh.tets may change: where no position untangles a tet the mesh is flipped (same
 // vertices, same boundary; report.tetsChanged), and the repaired map is piecewise linear
 // on the new tets. A repair that is not kept leaves mesh as it was.

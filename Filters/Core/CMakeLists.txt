@@ -5,7 +5,7 @@ add_library(HarmonicTransfer::Core ALIAS HarmonicTransferCore)
 target_include_directories(HarmonicTransferCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   "$<INSTALL_INTERFACE:${HT_INSTALL_INCLUDEDIR}>")
-target_link_libraries(HarmonicTransferCore PUBLIC Eigen3::Eigen PRIVATE TetGen::TetGen)
+target_link_libraries(HarmonicTransferCore PUBLIC Eigen3::Eigen PRIVATE TetGen::TetGen ${CMAKE_DL_LIBS})
 # The headers use C++17; consumers of the installed library get it from the target.
 target_compile_features(HarmonicTransferCore PUBLIC cxx_std_17)
 if (Cholmod_FOUND)

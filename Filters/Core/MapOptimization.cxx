@@ -1,5 +1,6 @@
 #include "MapOptimization.h"
 
+#include "BlasThreads.h"
 #include "FlatElements.h"
 #include "Parallel.h"
 
@@ -805,6 +806,9 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
           y += shift * v;
           return y;
         };
+        // The triangular solves are memory-bound: one BLAS thread is as fast on idle
+        // cores and does not spin on busy ones.
+        const ScopedBlasThreads singleThreaded(1);
         const Eigen::VectorXd b = -gradient;
         Eigen::VectorXd d = Eigen::VectorXd::Zero(b.size()), r = b;
         Eigen::VectorXd z = solver.solve(r), p = z;

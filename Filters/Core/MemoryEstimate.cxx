@@ -1,6 +1,9 @@
 #include "MemoryEstimate.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -16,6 +19,11 @@ namespace
 // errs on the safe side above the sizes it was fitted on (docs/decisions.md, section 26).
 constexpr double kFixedBytes = 77e6;
 constexpr double kBytesPerVertex = 2700;
+// The optimized map (the default): the same fixed part plus a n^b, the power through the
+// peaks measured at OPT_FIT (section 26). The Newton systems' Cholesky factor fills in
+// like a 3D mesh's, faster than the vertex count.
+constexpr double kOptimizedExponent = 1.42;
+constexpr double kOptimizedFactor = 415.0;
 
 std::string gigabytes(double bytes)
 {
@@ -25,13 +33,25 @@ std::string gigabytes(double bytes)
 }
 }
 
-double estimatedPeakBytes(double vertices)
+double estimatedPeakBytes(double vertices, MapKind map)
 {
+  vertices = std::max(0.0, vertices);
+  if (map == MapKind::Optimized)
+    return kFixedBytes + kOptimizedFactor * std::pow(vertices, kOptimizedExponent);
   return kFixedBytes + kBytesPerVertex * vertices;
 }
 
 double availableMemoryBytes()
 {
+  // HT_MEMORY_LIMIT (bytes) stands for what the machine has: a job's share, or a test's.
+  if (const char* text = std::getenv("HT_MEMORY_LIMIT"))
+  {
+    char* end = nullptr;
+    const double limit = std::strtod(text, &end);
+    if (end != text && limit > 0)
+      return limit;
+  }
+  double available = -1.0;
   std::ifstream meminfo("/proc/meminfo");
   std::string line;
   while (std::getline(meminfo, line))
@@ -40,22 +60,40 @@ double availableMemoryBytes()
     std::string key;
     double kilobytes = 0;
     if (fields >> key >> kilobytes && key == "MemAvailable:")
-      return kilobytes * 1024.0;
+    {
+      available = kilobytes * 1024.0;
+      break;
+    }
   }
-  return -1.0;
+  // In a container (cgroup v2) the limit is the group's, which MemAvailable does not show.
+  std::ifstream maxFile("/sys/fs/cgroup/memory.max"), currentFile("/sys/fs/cgroup/memory.current");
+  std::string maxText;
+  double current = 0;
+  if (maxFile >> maxText && maxText != "max" && currentFile >> current)
+  {
+    const double groupFree = std::max(0.0, std::strtod(maxText.c_str(), nullptr) - current);
+    available = available < 0 ? groupFree : std::min(available, groupFree);
+  }
+  return available;
 }
 
-Status checkMemoryFits(double vertices)
+Status checkMemoryFits(double vertices, MapKind map)
 {
-  const double needed = estimatedPeakBytes(vertices);
+  const double needed = estimatedPeakBytes(vertices, map);
   const double available = availableMemoryBytes();
   if (available < 0 || needed <= available)
     return Status::success();
   std::ostringstream text;
   text.precision(3);
   text << "not enough memory: a mesh of about " << (long long)vertices << " vertices needs about "
-       << gigabytes(needed) << " (" << kBytesPerVertex / 1e3
-       << " kB per vertex, measured) and " << gigabytes(available)
+       << gigabytes(needed);
+  if (map == MapKind::Optimized)
+    text << " with the optimized map (measured; the harmonic map, --map harmonic or Enforce "
+            "Bijectivity off, about "
+         << gigabytes(estimatedPeakBytes(vertices, MapKind::Harmonic)) << ")";
+  else
+    text << " (" << kBytesPerVertex / 1e3 << " kB per vertex, measured)";
+  text << " and " << gigabytes(available)
        << " are available; ask for fewer vertices, or ignore the memory estimate "
           "(--ignore-memory-estimate; ParaView: Ignore Memory Estimate)";
   return Status::failure(text.str());

@@ -7,16 +7,28 @@
 
 namespace ht
 {
-// Peak resident bytes of a parameterization (TetGen, partition, harmonic forms, cuboid map
-// in one process) of a mesh of `vertices` vertices: a fixed part plus a part per vertex,
-// both measured (docs/decisions.md, section 26).
-double estimatedPeakBytes(double vertices);
+// The map a parameterization ends with: the harmonic map, or the optimized one (its
+// Newton systems' factorization grows faster than the mesh).
+enum class MapKind
+{
+  Harmonic,
+  Optimized
+};
 
-// MemAvailable of /proc/meminfo in bytes: what can be allocated without swapping out
-// others. Negative where it cannot be read (not Linux).
+// Peak resident bytes of a parameterization (TetGen, partition, harmonic forms, cuboid map
+// in one process) of a mesh of `vertices` vertices, measured (docs/decisions.md, section
+// 26): for the harmonic map a fixed part plus a part per vertex; for the optimized map a
+// fixed part plus a power of the count.
+double estimatedPeakBytes(double vertices, MapKind map = MapKind::Harmonic);
+
+// The memory that can be allocated without swapping out others, in bytes: MemAvailable of
+// /proc/meminfo, or the free part of the cgroup's memory.max when that is less (a
+// container's limit); HT_MEMORY_LIMIT (bytes) in the environment replaces both. Negative
+// where none can be read (not Linux).
 double availableMemoryBytes();
 
 // Fails when the estimated peak for `vertices` exceeds the memory available, with both
-// figures; succeeds when the memory available is unknown.
-Status checkMemoryFits(double vertices);
+// figures (and, for the optimized map, the harmonic map's); succeeds when the memory
+// available is unknown.
+Status checkMemoryFits(double vertices, MapKind map = MapKind::Harmonic);
 }

@@ -268,7 +268,7 @@ Status tetrahedralizeChecked(const SurfaceMesh& surface, const TetrahedralizeOpt
     const double vertices = options.maxVolume > 0
       ? surfaceVertices + kVolumeBoundPerVertex * volume / options.maxVolume
       : double(std::max(options.targetVertices, surfaceVertices));
-    if (Status fits = checkMemoryFits(vertices); !fits)
+    if (Status fits = checkMemoryFits(vertices, options.memoryEstimateFor); !fits)
       return fits;
   }
   tetgenio out;

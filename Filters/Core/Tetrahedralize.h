@@ -1,6 +1,7 @@
 // Step 1: a quality tetrahedral mesh of a closed surface, by TetGen (the library).
 #pragma once
 
+#include "MemoryEstimate.h"
 #include "Mesh.h"
 #include "Status.h"
 
@@ -26,6 +27,7 @@ struct TetrahedralizeOptions
   // available (MemoryEstimate.h). The size is the target, or for a volume bound the count
   // it implies (N0 + k Vol / a, with N0 taken as the surface's vertex count).
   bool checkMemory = true;
+  MapKind memoryEstimateFor = MapKind::Harmonic; // the map the estimate is for
 };
 
 struct TetrahedralizeResult

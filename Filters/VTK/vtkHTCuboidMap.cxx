@@ -86,7 +86,9 @@ int vtkHTCuboidMap::RequestData(
   const bool repaired = this->EnforceBijectivity != 0;
   if (repaired)
   {
-    ok = ht::repairBijectivity(mesh, masks, map.scales, map.parameter, repair, {},
+    ht::BijectivityOptions options;
+    options.checkMemory = !this->IgnoreMemoryEstimate;
+    ok = ht::repairBijectivity(mesh, masks, map.scales, map.parameter, repair, options,
       vtkHTCoreAdapter::progressOf(this, 0.3, 0.9));
     if (!ok)
     {
@@ -253,4 +255,5 @@ void vtkHTCuboidMap::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "BaseVertex: " << this->BaseVertex << "\n";
   os << indent << "EnforceBijectivity: " << this->EnforceBijectivity << "\n";
+  os << indent << "IgnoreMemoryEstimate: " << this->IgnoreMemoryEstimate << "\n";
 }

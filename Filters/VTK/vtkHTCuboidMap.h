@@ -33,13 +33,22 @@ public:
   ///@}
 
   ///@{
-  /// Repair inverted tetrahedra of the harmonic map by foldover-free untangling of the
-  /// parameter positions, boundary vertices kept on their cuboid faces (default off for
-  /// now: on real meshes the repair does not yet finish in reasonable time, see the
-  /// bijectivity issue). Field data also holds the counts and distortion before it.
+  /// Optimize the harmonic map into a one-to-one map with bounded distortion (default on;
+  /// Bijectivity.h): the boundary made one to one onto the cuboid's surface, then the whole
+  /// map optimized by a foldover-free energy, boundary vertices sliding in their faces.
+  /// Field data also holds the counts and distortion of the harmonic map before it.
   vtkSetMacro(EnforceBijectivity, bool);
   vtkGetMacro(EnforceBijectivity, bool);
   vtkBooleanMacro(EnforceBijectivity, bool);
+  ///@}
+
+  ///@{
+  /// Optimize even when the estimated peak memory of the optimization exceeds the memory
+  /// available (default off: such a mesh is an error naming both figures, before the
+  /// optimization starts; MemoryEstimate.h).
+  vtkSetMacro(IgnoreMemoryEstimate, bool);
+  vtkGetMacro(IgnoreMemoryEstimate, bool);
+  vtkBooleanMacro(IgnoreMemoryEstimate, bool);
   ///@}
 
 protected:
@@ -49,6 +58,7 @@ protected:
 
   vtkIdType BaseVertex = -1;
   bool EnforceBijectivity = true;
+  bool IgnoreMemoryEstimate = false;
 
 private:
   vtkHTCuboidMap(const vtkHTCuboidMap&) = delete;

@@ -139,6 +139,7 @@ int vtkHTTetrahedralize::RequestData(
   options.preserveSurface = this->PreserveSurface;
   options.timeLimitSeconds = this->TimeLimit;
   options.checkMemory = !this->IgnoreMemoryEstimate;
+  options.memoryEstimateFor = this->EstimateForOptimizedMap ? ht::MapKind::Optimized : ht::MapKind::Harmonic;
   ht::TetrahedralizeResult result;
   ok = ht::tetrahedralize(surface, options, result);
   if (!ok)
@@ -198,4 +199,5 @@ void vtkHTTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RepairSelfIntersections: " << this->RepairSelfIntersections << "\n";
   os << indent << "TimeLimit: " << this->TimeLimit << "\n";
   os << indent << "IgnoreMemoryEstimate: " << this->IgnoreMemoryEstimate << "\n";
+  os << indent << "EstimateForOptimizedMap: " << this->EstimateForOptimizedMap << "\n";
 }

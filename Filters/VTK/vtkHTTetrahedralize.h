@@ -110,6 +110,13 @@ public:
   vtkBooleanMacro(IgnoreMemoryEstimate, bool);
   ///@}
 
+  ///@{
+  /// The map the memory estimate is for: 1 (default) the optimized map, which Cuboid Map
+  /// computes by default (Enforce Bijectivity), 0 the harmonic map, which needs far less.
+  vtkSetClampMacro(EstimateForOptimizedMap, int, 0, 1);
+  vtkGetMacro(EstimateForOptimizedMap, int);
+  ///@}
+
 protected:
   vtkHTTetrahedralize();
   ~vtkHTTetrahedralize() override = default;
@@ -127,6 +134,7 @@ protected:
   bool RepairSelfIntersections = false;
   double TimeLimit = 0.0;
   bool IgnoreMemoryEstimate = false;
+  int EstimateForOptimizedMap = 1;
 
 private:
   void FillBoundary(const ht::TetrahedralizeResult& result, const ht::SurfaceCleaning& cleaning,

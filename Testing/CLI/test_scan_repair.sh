@@ -24,8 +24,10 @@ grep -Eq "intersects itself: [0-9]+ pairs" "$work/stderr" || { echo "FAIL: no co
 [ ! -e "$work/refused" ] || [ -z "$(ls -A "$work/refused")" ] || { echo "FAIL: files written on failure"; exit 1; }
 echo "ok   without the option: $(cat "$work/stderr")"
 
+# The harmonic map: this test is about the surface's repair (the map's optimization has its
+# own tests, and took most of this one's time under the sanitizers).
 "$cli" parameterize --input "$work/scan.obj" --output "$work/repaired" --repair-self-intersections \
-  2>"$work/stderr" >"$work/stdout" || { echo "FAIL: the repair run failed:"; cat "$work/stderr"; exit 1; }
+  --map harmonic 2>"$work/stderr" >"$work/stdout" || { echo "FAIL: the repair run failed:"; cat "$work/stderr"; exit 1; }
 grep -Eq "repaired [0-9]+ self-intersecting triangle pairs \(0 left, Hausdorff distance" "$work/stderr" ||
   { echo "FAIL: no repair line:"; cat "$work/stderr"; exit 1; }
 echo "ok   with the option: $(grep repaired "$work/stderr")"

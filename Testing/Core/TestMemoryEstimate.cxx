@@ -1,11 +1,14 @@
 // The memory guard: an estimate that grows with the mesh, the memory available read from
 // the system, and a size that cannot fit refused before TetGen runs, with both figures.
+#include "Bijectivity.h"
 #include "MemoryEstimate.h"
 #include "Tetrahedralize.h"
+#include "TestMeshes.h"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 
 namespace
 {
@@ -74,4 +77,60 @@ TEST(MemoryEstimate, TetrahedralizeRefusesBeforeMeshing)
   EXPECT_TRUE(ht::tetrahedralize(cube(), options, result)) << status.message;
   options.checkMemory = false;
   EXPECT_TRUE(ht::tetrahedralize(cube(), options, result));
+}
+
+TEST(MemoryEstimate, TheOptimizedMapNeedsMoreAndGrowsFaster)
+{
+  using ht::MapKind;
+  for (double n : { 1e3, 1e4, 1e5, 1e6 })
+    EXPECT_GT(ht::estimatedPeakBytes(n, MapKind::Optimized), ht::estimatedPeakBytes(n, MapKind::Harmonic)) << n;
+  // The factorization fills in faster than the mesh grows: the ratio rises with size.
+  const auto ratio = [](double n) {
+    return ht::estimatedPeakBytes(n, MapKind::Optimized) / ht::estimatedPeakBytes(n, MapKind::Harmonic);
+  };
+  EXPECT_GT(ratio(2e5), ratio(5e4));
+  // The measured points it was fitted on (docs/decisions.md, section 26), within 10 %.
+  EXPECT_NEAR(ht::estimatedPeakBytes(12627, MapKind::Optimized) / 360e6, 1.0, 0.1);
+  EXPECT_NEAR(ht::estimatedPeakBytes(49189, MapKind::Optimized) / 2037e6, 1.0, 0.1);
+}
+
+namespace
+{
+// Sets HT_MEMORY_LIMIT for one scope.
+struct MemoryLimit
+{
+  explicit MemoryLimit(const char* bytes) { setenv("HT_MEMORY_LIMIT", bytes, 1); }
+  ~MemoryLimit() { unsetenv("HT_MEMORY_LIMIT"); }
+};
+}
+
+TEST(MemoryEstimate, TheLimitCanBeGivenAndTheMessageNamesTheMap)
+{
+  const MemoryLimit limit("1e8");
+  EXPECT_DOUBLE_EQ(ht::availableMemoryBytes(), 1e8);
+  // 5,000 vertices: about 90 MB for the harmonic map, about 150 MB for the optimized one.
+  EXPECT_TRUE(ht::checkMemoryFits(5000, ht::MapKind::Harmonic));
+  const ht::Status status = ht::checkMemoryFits(5000, ht::MapKind::Optimized);
+  ASSERT_FALSE(status.ok);
+  for (const char* part : { "not enough memory", "optimized map", "harmonic map", "0.1 GB are available" })
+    EXPECT_NE(status.message.find(part), std::string::npos) << part << " not in: " << status.message;
+}
+
+TEST(MemoryEstimate, TheRepairRefusesAMeshTooLargeForTheOptimization)
+{
+  ht::TetMesh mesh = ht::testing::unitCubeTets(17); // 5,832 vertices
+  const std::vector<unsigned char> masks = ht::testing::cubeFaceMasks(mesh);
+  const MemoryLimit limit("1e8");
+  ht::Points parameter = mesh.points;
+  ht::BijectivityReport report;
+  ht::Status status = ht::repairBijectivity(mesh, masks, Eigen::Vector3d::Ones(), parameter, report);
+  ASSERT_FALSE(status.ok);
+  EXPECT_NE(status.message.find("not enough memory"), std::string::npos) << status.message;
+  EXPECT_TRUE(parameter == mesh.points);
+  // Told to ignore the estimate, it optimizes (the identity, one to one already).
+  ht::BijectivityOptions options;
+  options.checkMemory = false;
+  status = ht::repairBijectivity(mesh, masks, Eigen::Vector3d::Ones(), parameter, report, options);
+  ASSERT_TRUE(status.ok) << status.message;
+  EXPECT_TRUE(report.bijective);
 }
