@@ -20,10 +20,11 @@ namespace
 constexpr double kFixedBytes = 77e6;
 constexpr double kBytesPerVertex = 2700;
 // The optimized map (the default): the same fixed part plus a n^b, the power through the
-// peaks measured at OPT_FIT (section 26). The Newton systems' Cholesky factor fills in
-// like a 3D mesh's, faster than the vertex count.
-constexpr double kOptimizedExponent = 1.42;
-constexpr double kOptimizedFactor = 415.0;
+// peaks of `parameterize` on bunny at 12,627 and 49,189 vertices (360 and 1,954 MB; at
+// 23,370 it predicts 744 MB for the 736 measured; section 26). The Newton systems'
+// Cholesky factor fills in like a 3D mesh's, faster than the vertex count.
+constexpr double kOptimizedExponent = 1.39;
+constexpr double kOptimizedFactor = 561.0;
 
 std::string gigabytes(double bytes)
 {

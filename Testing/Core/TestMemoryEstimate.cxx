@@ -91,7 +91,7 @@ TEST(MemoryEstimate, TheOptimizedMapNeedsMoreAndGrowsFaster)
   EXPECT_GT(ratio(2e5), ratio(5e4));
   // The measured points it was fitted on (docs/decisions.md, section 26), within 10 %.
   EXPECT_NEAR(ht::estimatedPeakBytes(12627, MapKind::Optimized) / 360e6, 1.0, 0.1);
-  EXPECT_NEAR(ht::estimatedPeakBytes(49189, MapKind::Optimized) / 2037e6, 1.0, 0.1);
+  EXPECT_NEAR(ht::estimatedPeakBytes(49189, MapKind::Optimized) / 1954e6, 1.0, 0.1);
 }
 
 namespace
