@@ -54,6 +54,8 @@ for run in "${runs[@]}"; do
   args=(--input "$data/$mesh.obj" --output "$dir")
   [ "$size" != default ] && args+=(--target-vertices "$size")
   [ -n "${frame:-}" ] && args+=(--frame "$frame")
+  # BENCH_ARGS: more options for every run (e.g. --repair-self-intersections)
+  [ -n "${BENCH_ARGS:-}" ] && read -r -a extra <<< "$BENCH_ARGS" && args+=("${extra[@]}")
   "$cli" parameterize "${args[@]}" > /dev/null 2> "$dir.log" || echo "bench: $run failed: $(tail -1 "$dir.log")" >&2
   if [ -d "$root/../shared/measure" ] && [ -f "$dir/volume.vtu" ]; then
     echo "$run: $(/usr/bin/python3 "$root/../shared/measure/check_distortion.py" "$dir" || true);" \

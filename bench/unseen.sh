@@ -13,4 +13,8 @@ mkdir -p "$out/shapes"
 runs=""
 # armadillo (95k vertices at the default size) last: it takes the longest.
 while read -r name _; do runs+="$name default;"; done < <(grep -v armadillo "$out/shapes.txt"; grep armadillo "$out/shapes.txt" || true)
-BENCH_DATA="$out/shapes" BENCH_RUNS="${runs%;}" bash "$root/bench/bijectivity.sh" "$out"
+# A deformation can make a surface cross itself (max-planck bent by 90 degrees: 2 pairs of
+# triangles): the repair option mends such crossings as it would a scan's, and does nothing
+# to a clean surface.
+BENCH_DATA="$out/shapes" BENCH_RUNS="${runs%;}" BENCH_ARGS="--repair-self-intersections" \
+  bash "$root/bench/bijectivity.sh" "$out"

@@ -847,6 +847,12 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
         {
           solver.analyzePattern(A);
           analyzed = true;
+#ifdef HT_HAVE_CHOLMOD
+          // The factor's size and cost (CHOLMOD picks METIS here on 3D meshes).
+          if (std::getenv("HT_OPTIMIZE_TRACE"))
+            std::fprintf(stderr, "analysis: n %d nnz(A) %lld lnz %.3g flops %.3g ordering %d\n", int(A.rows()),
+              (long long)A.nonZeros(), solver.cholmod().lnz, solver.cholmod().fl, solver.cholmod().selected);
+#endif
         }
         solver.factorize(A);
         ++report.factorizations;
