@@ -387,6 +387,27 @@ public:
   int termCount() const { return int(terms_.size()); }
   int excludedCount() const { return excluded_; }
 
+  // For the trace: the tet of least det J, its vertices' patch masks and free coordinates.
+  std::string describeWorst(const Points& x, const std::vector<unsigned char>& masks) const
+  {
+    size_t worst = 0;
+    double least = infinity;
+    for (size_t t = 0; t < terms_.size(); ++t)
+      if (const double D = jacobianOf(terms_[t], x).determinant(); D < least)
+        least = D, worst = t;
+    std::string text = "worst tet det " + std::to_string(least) + " weight/mean " +
+      std::to_string(terms_.empty() ? 0.0 : terms_[worst].weight * double(terms_.size())) + " vertices (mask/free):";
+    for (int l = 0; l < 4 && !terms_.empty(); ++l)
+    {
+      const int v = terms_[worst].v[l];
+      int free = 0;
+      for (int k = 0; k < 3; ++k)
+        free += dof_[size_t(3 * v + k)] >= 0;
+      text += " " + std::to_string(int(masks[size_t(v)])) + "/" + std::to_string(free);
+    }
+    return text;
+  }
+
   // E_eps(x); least det J and count of det J <= 0 on the side.
   double energy(const Points& x, double eps, double* minDet = nullptr, int* nonPositive = nullptr) const
   {
@@ -741,6 +762,8 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
   double minDet = 0;
   report.energyBefore = sliding.energy(x, 0.0, &minDet, &report.nonPositiveBefore);
   report.minJacobianBefore = minDet;
+  if (std::getenv("HT_OPTIMIZE_TRACE"))
+    std::fprintf(stderr, "%s\n", sliding.describeWorst(x, masks).c_str());
   const auto chiOf = [](double D, double eps) {
     const double r = std::sqrt(eps * eps + D * D);
     return D >= 0 ? 0.5 * (D + r) : 0.5 * eps * eps / (r - D);
