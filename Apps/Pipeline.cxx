@@ -158,6 +158,7 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
     cuboid->SetInputConnection(forms->GetOutputPort());
     cuboid->SetEnforceBijectivity(options.enforceBijectivity);
     cuboid->SetIgnoreMemoryEstimate(options.ignoreMemoryEstimate);
+    cuboid->SetOptimizationTimeLimit(options.optimizeTimeLimit);
     if (!run(cuboid, "cuboid map", out.secondsCuboid))
       return false;
     out.volume = vtkUnstructuredGrid::SafeDownCast(cuboid->GetOutputDataObject(0));
@@ -235,6 +236,7 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   distortion("distortion", "");
   distortion("distortion_harmonic", "Harmonic");
   json.value("optimization_iterations", (long long)field(f, "OptimizationIterations"));
+  json.value("optimization_timed_out", field(f, "OptimizationTimedOut") != 0);
   json.value("outside_cuboid_before_repair", (long long)field(f, "OutsideBeforeRepair"));
   json.value("outside_cuboid", (long long)field(f, "OutsideCuboid"));
   json.value("folded_boundary_before_repair", (long long)field(f, "FoldedBoundaryBeforeRepair"));

@@ -22,6 +22,7 @@ struct ParameterizeOptions
   bool checkSelfIntersections = true;
   bool repairSelfIntersections = false;
   double tetgenTimeLimit = 0;           // seconds, 0: none
+  double optimizeTimeLimit = 0;         // seconds of the map optimization, 0: none
   bool ignoreMemoryEstimate = false;    // mesh a size whose estimated peak exceeds the memory available
   bool enforceBijectivity = true;       // optimize the harmonic map (--map optimized, Bijectivity.h)
   bool splitFlatElements = true;        // split tets flat by construction before solving

@@ -42,7 +42,8 @@ const char* const kUsage =
   "               [--patches FILE | --locked-patches FILE] [--largest-component]\n"
   "               [--repair-self-intersections]\n"
   "               [--no-self-intersection-check] [--tetgen-time-limit SECONDS]\n"
-  "               [--map optimized|harmonic] [--no-flat-split] [--ignore-memory-estimate]\n"
+  "               [--map optimized|harmonic] [--optimize-time-limit SECONDS]\n"
+  "               [--no-flat-split] [--ignore-memory-estimate]\n"
   "      Tetrahedralizes a closed genus-0 surface (.obj .stl .ply .vtp .vtk, or a .vtu of\n"
   "      tetrahedra), partitions its boundary into six patches and computes the cuboid\n"
   "      map. Writes DIR/volume.vtu, DIR/cuboid.vtu, DIR/patches.vtp and DIR/report.json.\n"
@@ -56,6 +57,8 @@ const char* const kUsage =
   "      --map: optimized (the default) makes the harmonic map one to one and removes\n"
   "      its squeeze by a foldover-free optimization in the layout given; harmonic\n"
   "      keeps the paper's map as solved (--no-bijectivity-repair is the same).\n"
+  "      --optimize-time-limit: seconds the optimization may take (default: none); then\n"
+  "      the map is kept as far as it got, and report.json says so.\n"
   "      --patches FILE: user labels, a .txt with one label 0..5 per input triangle\n"
   "      (front back left right top bottom) or a surface file with a PatchId cell array.\n"
   "      --locked-patches FILE: labels the automatic partition must keep, a .txt with one\n"
@@ -203,7 +206,7 @@ bool parseAngles(const std::string& text, double angles[3])
 int parameterizeCommand(int argc, char** argv)
 {
   CommandLine args({ "input", "output", "target-vertices", "max-volume", "radius-edge", "min-dihedral", "frame", "patches",
-                     "tetgen-time-limit", "frame-rotation", "locked-patches", "map" },
+                     "tetgen-time-limit", "frame-rotation", "locked-patches", "map", "optimize-time-limit" },
     { "no-preserve-surface", "largest-component", "repair-self-intersections",
       "no-self-intersection-check", "enforce-bijectivity", "no-bijectivity-repair", "no-flat-split",
       "ignore-memory-estimate" });
@@ -219,8 +222,11 @@ int parameterizeCommand(int argc, char** argv)
     !args.number("max-volume", options.maxVolume, error) ||
     !args.number("radius-edge", options.radiusEdgeRatio, error) ||
     !args.number("min-dihedral", options.minDihedralAngle, error) ||
-    !args.number("tetgen-time-limit", options.tetgenTimeLimit, error))
+    !args.number("tetgen-time-limit", options.tetgenTimeLimit, error) ||
+    !args.number("optimize-time-limit", options.optimizeTimeLimit, error))
     return fail(error);
+  if (!(options.optimizeTimeLimit >= 0))
+    return fail("--optimize-time-limit must be at least 0 seconds");
   if (!(options.minDihedralAngle >= 0 && options.minDihedralAngle <= 30))
     return fail("--min-dihedral must be between 0 and 30 degrees");
   options.keepLargestComponent = args.has("largest-component");

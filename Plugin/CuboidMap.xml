@@ -27,6 +27,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Optimize even when the estimated peak memory of the optimization exceeds the memory available. Off (the default), such a mesh is an error naming the estimate (and the harmonic map's) and the memory available, before the optimization starts.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="OptimizationTimeLimit" command="SetOptimizationTimeLimit" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Seconds the optimization may take (0: no limit). Past it the map is kept as far as it got; the field data "OptimizationTimedOut" says so and "Bijective" is measured on it.</Documentation>
+      </DoubleVectorProperty>
       <OutputPort name="Solid" index="0"/>
       <OutputPort name="Cuboid" index="1"/>
       <Hints><ShowInMenu category="Harmonic Transfer"/></Hints>

@@ -108,6 +108,13 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
     // The polish of a map that stays tangled comes last, after the flips.
     MapOptimizationOptions untangling = options.optimization;
     untangling.polishTangled = false;
+    // The time limit holds for all rounds: each gets what the ones before left.
+    const double timeLimit = options.optimization.timeLimitSeconds;
+    const auto withTimeLeft = [&](MapOptimizationOptions o) {
+      if (timeLimit > 0)
+        o.timeLimitSeconds = std::max(1e-9, timeLimit - report.optimizeSeconds);
+      return o;
+    };
     stageStart = std::chrono::steady_clock::now();
     ok = optimizeMap(mesh, masks, scales, triangles, patchOfTriangle, x, report.optimization,
       untangling, stage(0.1, 0.7));
@@ -118,8 +125,8 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
     const auto optimizeAgain = [&](const MapOptimizationOptions& o, double from) -> Status {
       MapOptimizationReport again;
       stageStart = std::chrono::steady_clock::now();
-      const Status status = optimizeMap(mesh, masks, scales, triangles, patchOfTriangle, x, again, o,
-        stage(from, from + 0.1));
+      const Status status = optimizeMap(mesh, masks, scales, triangles, patchOfTriangle, x, again,
+        withTimeLeft(o), stage(from, from + 0.1));
       report.optimizeSeconds += since(stageStart);
       if (!status)
       {
@@ -133,12 +140,14 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
       report.optimization.energyAfter = again.energyAfter;
       report.optimization.minJacobianAfter = again.minJacobianAfter;
       report.optimization.stalled = again.stalled;
+      report.optimization.timedOut = report.optimization.timedOut || again.timedOut;
       return status;
     };
     // Where no positions of these vertices untangle a tet, the connectivity changes:
     // topological flips valid in both spaces (TetFlips.h), then the optimization again
     // on the flipped mesh (same vertices, same boundary).
-    for (int round = 0; round < options.flipRounds && report.optimization.nonPositiveAfter > 0; ++round)
+    for (int round = 0; round < options.flipRounds && report.optimization.nonPositiveAfter > 0 &&
+         !report.optimization.timedOut; ++round)
     {
       FlipReport flips;
       ok = flipToUntangle(mesh, x, masks, flips, options.flips);
@@ -155,7 +164,8 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
       if (!ok)
         return ok;
     }
-    if (report.optimization.nonPositiveAfter > 0 && options.optimization.polishTangled)
+    if (report.optimization.nonPositiveAfter > 0 && options.optimization.polishTangled &&
+      !report.optimization.timedOut)
     {
       ok = optimizeAgain(options.optimization, 0.9);
       if (!ok)

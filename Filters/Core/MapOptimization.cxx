@@ -777,6 +777,11 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
   // leave more non-positive tets than that (0: every tet stays positive); -1: any. The
   // tet non-positive. Ends when it converges at eps = 0, stalls, or (untangleOnly) as
   // soon as every tet is positive.
+  const auto outOfTime = [&] {
+    if (options.timeLimitSeconds > 0 && secondsSince(start) >= options.timeLimitSeconds)
+      report.timedOut = true;
+    return report.timedOut;
+  };
   const auto run = [&](Optimizer& optimizer, int allowedNonPositive, bool untangleOnly, double from,
                      double to) -> Status {
     if (optimizer.freeCount() == 0 || optimizer.termCount() == 0)
@@ -806,6 +811,8 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
     int fewest = std::numeric_limits<int>::max(), lastGain = report.iterations;
     for (int iteration = 0; report.iterations < options.maxIterations; ++iteration)
     {
+      if (outOfTime())
+        return Status::success();
       if (!reportProgress(progress, from + (to - from) * double(report.iterations) / options.maxIterations,
             "map optimization"))
         return Status::failure("cancelled");
@@ -1003,7 +1010,9 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
         return ok;
       sliding.energy(x, 0.0, &minDet, &nonPositive);
     }
-    if (nonPositive == 0 && minDet > 0)
+    if (report.timedOut)
+      ; // the map as the untangling left it
+    else if (nonPositive == 0 && minDet > 0)
     {
       // Every tet is positive: the barrier energy itself (eps = 0), whose Newton steps
       // see the walls that the line search enforces.

@@ -86,6 +86,10 @@ struct MapOptimizationOptions
   // with them allowed). Off, the map is returned as (2) left it: the caller flips first.
   bool polishTangled = true;
   bool holdBoundaryFirst = false;// phase (1); off: the boundary slides from the start
+  // Seconds the optimization may take (0: no limit). No Newton step starts after it: the
+  // map is returned as the last step left it (report.timedOut), with every promise of
+  // optimizeMap kept, so a batch job gets the best map it had time for.
+  double timeLimitSeconds = 0;
 };
 
 struct MapOptimizationReport
@@ -102,6 +106,7 @@ struct MapOptimizationReport
   int nonPositiveBefore = 0, nonPositiveAfter = 0;    // tets with det J <= 0 (floating point)
   double finalEpsilon = 0;
   bool stalled = false;     // no step decreased the energy
+  bool timedOut = false;    // stopped by timeLimitSeconds
   double assemblySeconds = 0, factorSeconds = 0, lineSearchSeconds = 0, seconds = 0; // factorSeconds: factorizations and CG
 };
 

@@ -88,6 +88,7 @@ int vtkHTCuboidMap::RequestData(
   {
     ht::BijectivityOptions options;
     options.checkMemory = !this->IgnoreMemoryEstimate;
+    options.optimization.timeLimitSeconds = this->OptimizationTimeLimit;
     ok = ht::repairBijectivity(mesh, masks, map.scales, map.parameter, repair, options,
       vtkHTCoreAdapter::progressOf(this, 0.3, 0.9));
     if (!ok)
@@ -112,6 +113,10 @@ int vtkHTCuboidMap::RequestData(
   const int outside = ht::countOutsideCuboid(map.parameter, map.scales);
   const bool bijective = map.quality.inverted == 0 && map.quality.flatImage == 0 &&
     map.quality.numericallyFlat == 0 && outside == 0;
+  if (repaired && repair.optimization.timedOut)
+    vtkWarningMacro(<< "The map optimization stopped at its time limit of " << this->OptimizationTimeLimit
+                    << " s after " << repair.optimization.iterations
+                    << " Newton steps; the map is kept as far as it got.");
   if (!bijective)
     vtkWarningMacro(<< "The map is not one to one: " << map.quality.inverted << " of "
                     << map.quality.tets << " tetrahedra inverted, "
@@ -199,6 +204,7 @@ int vtkHTCuboidMap::RequestData(
   vtkHTCoreAdapter::setField(fields, "MapKind", std::string(repaired ? "optimized" : "harmonic"));
   vtkHTCoreAdapter::setField(fields, "OptimizationIterations", double(repair.optimization.iterations));
   vtkHTCoreAdapter::setField(fields, "OptimizationSeconds", repair.optimizeSeconds);
+  vtkHTCoreAdapter::setField(fields, "OptimizationTimedOut", repair.optimization.timedOut ? 1.0 : 0.0);
   vtkHTCoreAdapter::setField(fields, "OrthogonalityEnergy", map.energy);
   vtkHTCoreAdapter::setField(fields, "OrthogonalityEnergyUnitScales", map.energyUnitScales);
   vtkHTCoreAdapter::setField(fields, "BaseVertex", double(map.baseVertex));
@@ -256,4 +262,5 @@ void vtkHTCuboidMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BaseVertex: " << this->BaseVertex << "\n";
   os << indent << "EnforceBijectivity: " << this->EnforceBijectivity << "\n";
   os << indent << "IgnoreMemoryEstimate: " << this->IgnoreMemoryEstimate << "\n";
+  os << indent << "OptimizationTimeLimit: " << this->OptimizationTimeLimit << "\n";
 }

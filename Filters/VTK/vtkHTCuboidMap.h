@@ -51,6 +51,14 @@ public:
   vtkBooleanMacro(IgnoreMemoryEstimate, bool);
   ///@}
 
+  ///@{
+  /// Seconds the optimization may take (default 0: no limit). Past it no Newton step
+  /// starts: the map is kept as far as it got (field data "OptimizationTimedOut" = 1, and
+  /// a warning), its figures and "Bijective" measured on it as always.
+  vtkSetClampMacro(OptimizationTimeLimit, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(OptimizationTimeLimit, double);
+  ///@}
+
 protected:
   vtkHTCuboidMap();
   ~vtkHTCuboidMap() override = default;
@@ -59,6 +67,7 @@ protected:
   vtkIdType BaseVertex = -1;
   bool EnforceBijectivity = true;
   bool IgnoreMemoryEstimate = false;
+  double OptimizationTimeLimit = 0.0;
 
 private:
   vtkHTCuboidMap(const vtkHTCuboidMap&) = delete;

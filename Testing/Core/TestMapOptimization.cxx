@@ -200,6 +200,42 @@ TEST(MapOptimization, ClearsInteriorFoldsAndKeepsFixedCoordinatesExact)
   EXPECT_LT(q.maxMips / 3.0, 1.5);
 }
 
+TEST(MapOptimization, StopsAtItsTimeLimitWithItsPromisesKept)
+{
+  Cube c;
+  ht::Points tangled = c.identity();
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> d(-0.35, 0.35);
+  for (Eigen::Index i = 0; i < tangled.rows(); ++i)
+    if (c.masks[size_t(i)] == 0)
+      for (int k = 0; k < 3; ++k)
+        tangled(i, k) += d(random) * c.scales[k];
+  const int before = ht::measureMapQuality(c.mesh, tangled).inverted;
+  ASSERT_GT(before, 50);
+  // A limit already spent: no Newton step starts, the map comes back as it went in.
+  ht::MapOptimizationOptions options;
+  options.timeLimitSeconds = 1e-12;
+  ht::Points x = tangled;
+  ht::MapOptimizationReport report;
+  ht::Status ok = ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, x, report, options);
+  ASSERT_TRUE(ok.ok) << ok.message;
+  EXPECT_TRUE(report.timedOut);
+  EXPECT_EQ(report.iterations, 0);
+  EXPECT_LE(report.nonPositiveAfter, report.nonPositiveBefore);
+  EXPECT_EQ(offFace(c.masks, c.scales, x), 0);
+  EXPECT_EQ(ht::measureMapQuality(c.mesh, x).inverted, before);
+  // A limit never reached changes nothing: the same steps, the same map, to the bit.
+  options.timeLimitSeconds = 1e9;
+  ht::Points limited = tangled, unlimited = tangled;
+  ht::MapOptimizationReport limitedReport, unlimitedReport;
+  ASSERT_TRUE(ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, limited, limitedReport, options).ok);
+  ASSERT_TRUE(ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, unlimited, unlimitedReport).ok);
+  EXPECT_FALSE(limitedReport.timedOut);
+  EXPECT_EQ(limitedReport.iterations, unlimitedReport.iterations);
+  EXPECT_TRUE(limited == unlimited);
+  EXPECT_EQ(limitedReport.nonPositiveAfter, 0);
+}
+
 TEST(MapOptimization, UnsqueezesALayerAndSlidesTheBoundary)
 {
   // u = x^8: the layer near x = 0 is squeezed (det J down to about 1e-5), the face

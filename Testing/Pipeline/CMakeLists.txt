@@ -46,6 +46,10 @@ add_test(NAME cli.memory_guard
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_memory_guard.sh" $<TARGET_FILE:harmonic-transfer>
     "${CMAKE_SOURCE_DIR}/Data/blob.vtp")
 set_tests_properties(cli.memory_guard PROPERTIES LABELS cli)
+add_test(NAME cli.optimize_time_limit
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_optimize_time_limit.sh" $<TARGET_FILE:harmonic-transfer>
+    "${CMAKE_SOURCE_DIR}/Data/blob.vtp")
+set_tests_properties(cli.optimize_time_limit PROPERTIES LABELS cli)
 add_test(NAME cli.bad_inputs
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_bad_inputs.sh" $<TARGET_FILE:harmonic-transfer>)
 add_test(NAME cli.partition_options
