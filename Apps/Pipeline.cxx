@@ -3,6 +3,7 @@
 #include "CubeLayout.h"
 #include "JsonWriter.h"
 #include "ProgressLine.h"
+#include "vtkHTAlign.h"
 #include "vtkHTBoundaryPartition.h"
 #include "vtkHTCuboidMap.h"
 #include "vtkHTHarmonicForms.h"
@@ -13,6 +14,7 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkPointSet.h"
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -71,6 +73,30 @@ std::string fieldText(vtkFieldData* fields, const char* name)
   vtkAbstractArray* a = fields->GetAbstractArray(name);
   return a && a->GetNumberOfValues() > 0 ? a->GetVariantValue(0).ToString() : std::string();
 }
+}
+
+vtkSmartPointer<vtkPointSet> alignShape(vtkPointSet* shape, vtkUnstructuredGrid* reference,
+  int method, vtkPointSet* referenceLandmarks, vtkPointSet* landmarks,
+  std::vector<std::string>& warnings, std::string& error)
+{
+  MessageCollector messages;
+  vtkNew<vtkHTAlign> align;
+  messages.watch(align);
+  align->SetInputData(0, shape);
+  align->SetInputData(1, reference);
+  if (referenceLandmarks)
+    align->SetInputData(2, referenceLandmarks);
+  if (landmarks)
+    align->SetInputData(3, landmarks);
+  align->SetMethod(method);
+  align->Update();
+  if (!messages.errors.empty())
+  {
+    error = messages.errors.front();
+    return nullptr;
+  }
+  warnings.insert(warnings.end(), messages.warnings.begin(), messages.warnings.end());
+  return vtkPointSet::SafeDownCast(align->GetOutputDataObject(0));
 }
 
 bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const ParameterizeOptions& options,
@@ -169,9 +195,21 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
     error = "partition: user labels and locked labels exclude each other";
     return false;
   }
+  int frame = options.frame;
+  std::vector<std::string> alignWarnings;
+  if (options.alignTo && options.align != vtkHTAlign::None)
+  {
+    vtkSmartPointer<vtkPointSet> aligned = alignShape(mesh, options.alignTo, options.align,
+      options.referenceLandmarks, options.landmarks, alignWarnings, error);
+    if (!aligned)
+      return false;
+    mesh = vtkUnstructuredGrid::SafeDownCast(aligned);
+    frame = vtkHTBoundaryPartition::Aligned;
+  }
   const double secondsTetrahedralize = result.secondsTetrahedralize;
-  if (!mapInFrame(options.frame, result, error))
+  if (!mapInFrame(frame, result, error))
     return false;
+  result.warnings.insert(result.warnings.begin(), alignWarnings.begin(), alignWarnings.end());
   result.secondsTetrahedralize = secondsTetrahedralize;
 
   result.warnings.insert(result.warnings.begin(), messages.warnings.begin(), messages.warnings.end());

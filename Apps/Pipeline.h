@@ -8,6 +8,7 @@
 #include <vector>
 
 class ProgressLine;
+class vtkPointSet;
 class vtkPolyData;
 class vtkUnstructuredGrid;
 
@@ -31,6 +32,12 @@ struct ParameterizeOptions
   vtkSmartPointer<vtkPolyData> lockedLabels; // a surface with a LockedPatchId cell array
                                              // (-1 free, 0..5 locked), or null
   ProgressLine* progress = nullptr;     // the CLI's progress display, or null
+  // The layout in a reference's frame carried over (vtkHTAlign, then Frame = Aligned):
+  // with alignTo set and align != vtkHTAlign::None, the tet mesh is aligned onto alignTo
+  // (a parameterized mesh with PartitionFrame) and frame is ignored.
+  vtkSmartPointer<vtkUnstructuredGrid> alignTo;
+  int align = 0;                                  // vtkHTAlign::Methods
+  vtkSmartPointer<vtkPointSet> referenceLandmarks, landmarks; // align = Landmarks
 };
 
 struct ParameterizeResult
@@ -41,6 +48,13 @@ struct ParameterizeResult
   double secondsTetrahedralize = 0, secondsPartition = 0, secondsForms = 0, secondsCuboid = 0;
   std::vector<std::string> warnings;
 };
+
+// The shape aligned onto reference by vtkHTAlign (method: vtkHTAlign::Methods): shape with
+// the Alignment* fields and AlignedFrame. Null with error set on a failure; the filter's
+// warnings are appended to warnings.
+vtkSmartPointer<vtkPointSet> alignShape(vtkPointSet* shape, vtkUnstructuredGrid* reference,
+  int method, vtkPointSet* referenceLandmarks, vtkPointSet* landmarks,
+  std::vector<std::string>& warnings, std::string& error);
 
 // Returns false with error set to the first failing stage's message. A .vtu input that
 // already holds tetrahedra skips tetrahedralization.

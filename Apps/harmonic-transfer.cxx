@@ -6,9 +6,16 @@
 #include "ProgressLine.h"
 #include "SurfaceIO.h"
 
+#include "Alignment.h"
 #include "vtkCellData.h"
+#include "vtkAbstractArray.h"
+#include "vtkDataArray.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkVariant.h"
 #include "vtkCallbackCommand.h"
 #include "vtkFieldData.h"
+#include "vtkHTAlign.h"
 #include "vtkHTMorph.h"
 #include "vtkHTStructureTransfer.h"
 #include "JsonWriter.h"
@@ -66,12 +73,29 @@ const char* const kUsage =
   "\n"
   "  transfer --source S --structure I --target T --output DIR [--frames N]\n"
   "           [--arap-iterations K] [--arap-weight W] [--target-vertices N]\n"
-  "           [--ignore-memory-estimate]\n"
+  "           [--map optimized|harmonic] [--ignore-memory-estimate]\n"
+  "           [--align none|moments|icp|landmarks] [--source-landmarks F --target-landmarks F]\n"
+  "           [--frame principal|world|rotation|search] [--frame-rotation X,Y,Z]\n"
+  "           [--source-frame ... --source-frame-rotation X,Y,Z] [--target-frame ...\n"
+  "           --target-frame-rotation X,Y,Z] [--source-patches F | --source-locked-patches F]\n"
+  "           [--target-patches F | --target-locked-patches F]\n"
   "      Carries the surface I inside S into T through the two cuboid maps (S and T:\n"
   "      surfaces, which are parameterized first, or volume.vtu files written by\n"
   "      parameterize), refines it as rigidly as possible and writes DIR/structure.vtp,\n"
   "      DIR/morph.pvd (N frames of the morphing solid's surface and the structure) and\n"
-  "      DIR/report.json.\n"
+  "      DIR/report.json (with \"correspondence\": the alignment, both frames, their angle).\n"
+  "      The two layouts must correspond (front onto front): S gets its frame by --frame\n"
+  "      (as in parameterize; default principal), and T is brought onto S by a similarity\n"
+  "      before its layout is chosen, so that T's frame is S's carried over (the map itself\n"
+  "      is computed on T where it is). --align: icp (the default: VTK's ICP in similarity\n"
+  "      mode, started from the moments' rotations and from T's own pose, the closest fit\n"
+  "      kept), moments (principal axes, signs by the third moments), landmarks (the\n"
+  "      least-squares similarity of corresponding points: F a .csv of x,y,z lines or a\n"
+  "      mesh file's points, the same points in the same order on both), or none (each\n"
+  "      shape gets its frame by the same --frame rule on its own; --target-frame... then\n"
+  "      sets T's by hand). Frames more than 5 degrees apart after alignment are a warning.\n"
+  "      --source-/--target-patches, -locked-patches: labels for one shape, as in\n"
+  "      parameterize. A volume.vtu keeps its frame and labels; it is only checked.\n"
   "\n"
   "  bench --input SURFACE --output FILE.json [--target-vertices N] [--repeat R]\n"
   "        [--structure I --target T]\n"
@@ -200,6 +224,36 @@ bool parseAngles(const std::string& text, double angles[3])
     std::isfinite(angles[2]);
 }
 
+const char* const kFrameNames[] = { "principal", "world", "rotation", "search", "aligned" };
+
+// --<prefix>frame and --<prefix>frame-rotation into options.frame and frameRotation;
+// without them the frame of fallback is kept. False with error set on a bad value.
+bool parseFrame(const CommandLine& args, const std::string& prefix,
+  const ParameterizeOptions& fallback, ParameterizeOptions& options, std::string& error)
+{
+  const std::string frameKey = prefix + "frame", rotationKey = prefix + "frame-rotation";
+  options.frame = fallback.frame;
+  std::copy(fallback.frameRotation, fallback.frameRotation + 3, options.frameRotation);
+  if (!args.has(frameKey) && !args.has(rotationKey))
+    return true;
+  const std::string frame = args.text(frameKey, args.has(rotationKey) ? "rotation" : "principal");
+  error.clear();
+  if (frame == "auto")
+    error = "--" + frameKey + " auto is gone: the map is made one to one in the frame given "
+            "(principal by default); --frame search is the explicit search";
+  else if (frame != "principal" && frame != "world" && frame != "rotation" && frame != "search")
+    error = "--" + frameKey + " must be 'principal', 'world', 'rotation' or 'search'";
+  else if (frame == "rotation" && !args.has(rotationKey))
+    error = "--" + frameKey + " rotation needs --" + rotationKey + " X,Y,Z (degrees)";
+  else if (frame != "rotation" && args.has(rotationKey))
+    error = "--" + rotationKey + " goes with --" + frameKey + " rotation, not --" + frameKey + " " + frame;
+  else if (args.has(rotationKey) && !parseAngles(args.text(rotationKey), options.frameRotation))
+    error = "--" + rotationKey + " expects three angles in degrees as X,Y,Z, got '" +
+      args.text(rotationKey) + "'";
+  options.frame = frame == "world" ? 1 : frame == "rotation" ? 2 : frame == "search" ? 3 : 0;
+  return error.empty();
+}
+
 int parameterizeCommand(int argc, char** argv)
 {
   CommandLine args({ "input", "output", "target-vertices", "max-volume", "radius-edge", "min-dihedral", "frame", "patches",
@@ -238,21 +292,8 @@ int parameterizeCommand(int argc, char** argv)
   if (options.targetVertices < 0 || options.targetVertices > 100000000)
     return fail("--target-vertices must be between 0 and 100000000");
   options.preserveSurface = !args.has("no-preserve-surface");
-  const std::string frame =
-    args.text("frame", args.has("frame-rotation") ? "rotation" : "principal");
-  if (frame == "auto")
-    return fail("--frame auto is gone: the map is made one to one in the frame given "
-                "(principal by default); --frame search is the explicit search");
-  if (frame != "principal" && frame != "world" && frame != "rotation" && frame != "search")
-    return fail("--frame must be 'principal', 'world', 'rotation' or 'search'");
-  options.frame = frame == "world" ? 1 : frame == "rotation" ? 2 : frame == "search" ? 3 : 0;
-  if (frame == "rotation" && !args.has("frame-rotation"))
-    return fail("--frame rotation needs --frame-rotation X,Y,Z (degrees)");
-  if (frame != "rotation" && args.has("frame-rotation"))
-    return fail("--frame-rotation goes with --frame rotation, not --frame " + frame);
-  if (args.has("frame-rotation") && !parseAngles(args.text("frame-rotation"), options.frameRotation))
-    return fail("--frame-rotation expects three angles in degrees as X,Y,Z, got '" +
-      args.text("frame-rotation") + "'");
+  if (!parseFrame(args, "", ParameterizeOptions(), options, error))
+    return fail(error);
   if (args.has("patches") && args.has("locked-patches"))
     return fail("--patches (a complete labelling) and --locked-patches exclude each other");
 
@@ -303,34 +344,103 @@ int parameterizeCommand(int argc, char** argv)
             << args.text("output") << "\n";
   return 0;
 }
-// A parameterized mesh: a volume.vtu from `parameterize` is used as it is; anything else
-// is parameterized now.
-vtkSmartPointer<vtkUnstructuredGrid> parameterizedMesh(const std::string& path,
-  const ParameterizeOptions& options, double& seconds, std::string& error)
+// One shape of a transfer as given on the command line.
+struct TransferShape
+{
+  std::string role;                   // "source" or "target": the options' prefix
+  std::string path;
+  ParameterizeOptions options;
+  std::string patches, lockedPatches; // --<role>-patches, --<role>-locked-patches
+  bool frameGiven = false;            // --<role>-frame or --<role>-frame-rotation
+  bool given = false;                 // a volume.vtu from parameterize: used as it is
+  double seconds = 0;
+};
+
+// A parameterized mesh: a volume.vtu from `parameterize` is used as it is (its frame and
+// labels are fixed); anything else is parameterized now with the shape's options.
+vtkSmartPointer<vtkUnstructuredGrid> parameterizedMesh(TransferShape& shape, std::string& error)
 {
   const auto start = std::chrono::steady_clock::now();
-  vtkSmartPointer<vtkDataObject> data = readMesh(path, error);
+  vtkSmartPointer<vtkDataObject> data = readMesh(shape.path, error);
   if (!data)
     return nullptr;
   auto* grid = vtkUnstructuredGrid::SafeDownCast(data);
   if (grid && grid->GetPointData()->GetArray("UVW"))
   {
-    seconds = 0;
+    if (shape.frameGiven || !shape.patches.empty() || !shape.lockedPatches.empty())
+    {
+      error = "'" + shape.path + "' is already parameterized: its frame and labels are fixed; " +
+        "give the surface to choose them";
+      return nullptr;
+    }
+    shape.given = true;
     return grid;
   }
   vtkSmartPointer<vtkUnstructuredGrid> tets;
   if (grid && grid->IsHomogeneous() && grid->GetNumberOfCells() > 0 && grid->GetCellType(0) == VTK_TETRA)
     tets = grid;
-  ParameterizeResult result;
-  if (!parameterize(tets ? nullptr : asSurface(data).Get(), tets, options, result, error))
+  vtkSmartPointer<vtkPolyData> surface = tets ? nullptr : asSurface(data);
+  const std::string prefix = "--" + shape.role + "-";
+  if ((!shape.patches.empty() || !shape.lockedPatches.empty()) && !surface)
   {
-    error = "'" + path + "': " + error;
+    error = prefix + "patches and " + prefix + "locked-patches need a surface, not a tet mesh";
+    return nullptr;
+  }
+  if (!shape.patches.empty())
+    shape.options.labels = readLabels(shape.patches, (prefix + "patches").c_str(), "PatchId", surface, error);
+  if (!shape.lockedPatches.empty())
+    shape.options.lockedLabels = readLabels(shape.lockedPatches, (prefix + "locked-patches").c_str(),
+      "LockedPatchId", surface, error);
+  if ((!shape.patches.empty() && !shape.options.labels) ||
+    (!shape.lockedPatches.empty() && !shape.options.lockedLabels))
+    return nullptr;
+  ParameterizeResult result;
+  if (!parameterize(surface, tets, shape.options, result, error))
+  {
+    error = "'" + shape.path + "': " + error;
     return nullptr;
   }
   for (const auto& warning : result.warnings)
-    std::cerr << "harmonic-transfer: warning: " << path << ": " << warning << "\n";
-  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << "harmonic-transfer: warning: " << shape.path << ": " << warning << "\n";
+  shape.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result.volume;
+}
+
+// Landmarks: a .csv of x,y,z lines, or any mesh file whose points are taken in order.
+vtkSmartPointer<vtkPointSet> readLandmarkFile(const std::string& path, std::string& error)
+{
+  if (path.size() > 4 && path.substr(path.size() - 4) == ".csv")
+  {
+    std::ifstream in(path);
+    if (!in)
+    {
+      error = "cannot open the landmark file '" + path + "'";
+      return nullptr;
+    }
+    ht::Points points;
+    const ht::Status ok = ht::readLandmarks(in, "'" + path + "'", points);
+    if (!ok)
+    {
+      error = ok.message;
+      return nullptr;
+    }
+    vtkNew<vtkPoints> vtkpoints;
+    vtkpoints->SetDataTypeToDouble();
+    for (Eigen::Index i = 0; i < points.rows(); ++i)
+      vtkpoints->InsertNextPoint(points(i, 0), points(i, 1), points(i, 2));
+    auto set = vtkSmartPointer<vtkPolyData>::New();
+    set->SetPoints(vtkpoints);
+    return set;
+  }
+  vtkSmartPointer<vtkDataObject> data = readMesh(path, error);
+  auto* points = vtkPointSet::SafeDownCast(data);
+  if (!points)
+  {
+    if (data)
+      error = "the landmark file '" + path + "' holds no points";
+    return nullptr;
+  }
+  return points;
 }
 
 struct Messages
@@ -366,7 +476,10 @@ double fieldOf(vtkDataObject* data, const char* name)
 int transferCommand(int argc, char** argv)
 {
   CommandLine args({ "source", "structure", "target", "output", "frames", "arap-iterations",
-                     "arap-weight", "target-vertices" },
+                     "arap-weight", "target-vertices", "map", "align", "frame", "frame-rotation",
+                     "source-frame", "source-frame-rotation", "target-frame", "target-frame-rotation",
+                     "source-patches", "source-locked-patches", "target-patches",
+                     "target-locked-patches", "source-landmarks", "target-landmarks" },
     { "ignore-memory-estimate" });
   std::string error;
   if (!args.parse(argc, argv, 2, error))
@@ -390,28 +503,105 @@ int transferCommand(int argc, char** argv)
   if (!(weight > 0))
     return fail("--arap-weight must be positive");
   options.ignoreMemoryEstimate = args.has("ignore-memory-estimate");
+  const std::string mapKind = args.text("map", "optimized");
+  if (mapKind != "optimized" && mapKind != "harmonic")
+    return fail("--map must be 'optimized' or 'harmonic'");
+  options.enforceBijectivity = mapKind == "optimized";
+
+  // The correspondence (docs/decisions.md, "The transfer's correspondence"): one frame
+  // rule for the pair, the target aligned onto the source before its layout is chosen.
+  const std::string alignName = args.text("align", "icp");
+  int align = -1;
+  for (int method = vtkHTAlign::None; method <= vtkHTAlign::Landmarks; ++method)
+    if (alignName == vtkHTAlign::MethodName(method))
+      align = method;
+  if (align < 0)
+    return fail("--align must be 'none', 'moments', 'icp' or 'landmarks'");
+  if ((align == vtkHTAlign::Landmarks) != (args.has("source-landmarks") || args.has("target-landmarks")))
+    return fail(align == vtkHTAlign::Landmarks
+        ? "--align landmarks needs --source-landmarks and --target-landmarks"
+        : "--source-landmarks and --target-landmarks go with --align landmarks");
+  if (align == vtkHTAlign::Landmarks && !(args.has("source-landmarks") && args.has("target-landmarks")))
+    return fail("--align landmarks needs both --source-landmarks and --target-landmarks");
+  if (!parseFrame(args, "", options, options, error))
+    return fail(error);
+  TransferShape source{ "source", args.text("source"), options }, target{ "target", args.text("target"), options };
+  for (TransferShape* shape : { &source, &target })
+  {
+    const std::string prefix = shape->role + "-";
+    if (!parseFrame(args, prefix, options, shape->options, error))
+      return fail(error);
+    shape->frameGiven = args.has(prefix + "frame") || args.has(prefix + "frame-rotation");
+    shape->patches = args.text(prefix + "patches");
+    shape->lockedPatches = args.text(prefix + "locked-patches");
+    if (!shape->patches.empty() && !shape->lockedPatches.empty())
+      return fail("--" + prefix + "patches (a complete labelling) and --" + prefix +
+        "locked-patches exclude each other");
+  }
+  if (align != vtkHTAlign::None && target.frameGiven)
+    return fail("the target's frame is the source's carried over by --align " + alignName +
+      ": --target-frame and --target-frame-rotation go with --align none");
+  if (align == vtkHTAlign::None && target.options.frame == 3)
+    return fail("--frame search chooses a turn on the source alone; with --align none the "
+                "target's frame cannot follow it: align the target (--align moments, icp or "
+                "landmarks) or give its frame (--target-frame)");
 
   const auto start = std::chrono::steady_clock::now();
   vtkSmartPointer<vtkDataObject> structureData = readMesh(args.text("structure"), error);
   if (!structureData)
     return fail(error);
   vtkSmartPointer<vtkPolyData> structure = asSurface(structureData);
-  double sourceSeconds = 0, targetSeconds = 0;
-  vtkSmartPointer<vtkUnstructuredGrid> source =
-    parameterizedMesh(args.text("source"), options, sourceSeconds, error);
-  if (!source)
+  vtkSmartPointer<vtkPointSet> sourceLandmarks, targetLandmarks;
+  if (align == vtkHTAlign::Landmarks)
+  {
+    sourceLandmarks = readLandmarkFile(args.text("source-landmarks"), error);
+    if (!sourceLandmarks)
+      return fail(error);
+    targetLandmarks = readLandmarkFile(args.text("target-landmarks"), error);
+    if (!targetLandmarks)
+      return fail(error);
+    ht::Similarity check;
+    ht::Points a(sourceLandmarks->GetNumberOfPoints(), 3), b(targetLandmarks->GetNumberOfPoints(), 3);
+    for (vtkIdType i = 0; i < a.rows(); ++i)
+      sourceLandmarks->GetPoint(i, &a(i, 0));
+    for (vtkIdType i = 0; i < b.rows(); ++i)
+      targetLandmarks->GetPoint(i, &b(i, 0));
+    const ht::Status ok = ht::similarityFromLandmarks(a, b, check); // the checks are symmetric
+    if (!ok) // refused before any shape is parameterized; first: the source's
+      return fail("--source-landmarks / --target-landmarks: " + ok.message);
+  }
+  vtkSmartPointer<vtkUnstructuredGrid> sourceMesh = parameterizedMesh(source, error);
+  if (!sourceMesh)
     return fail("source " + error);
-  vtkSmartPointer<vtkUnstructuredGrid> target =
-    parameterizedMesh(args.text("target"), options, targetSeconds, error);
-  if (!target)
+  if (align != vtkHTAlign::None)
+  {
+    target.options.alignTo = sourceMesh;
+    target.options.align = align;
+    target.options.referenceLandmarks = sourceLandmarks;
+    target.options.landmarks = targetLandmarks;
+  }
+  vtkSmartPointer<vtkUnstructuredGrid> targetMesh = parameterizedMesh(target, error);
+  if (!targetMesh)
     return fail("target " + error);
-
+  if (target.given && align != vtkHTAlign::None)
+  {
+    // Its layout is fixed: the alignment only serves the check of the two frames.
+    std::vector<std::string> warnings;
+    vtkSmartPointer<vtkPointSet> aligned =
+      alignShape(targetMesh, sourceMesh, align, sourceLandmarks, targetLandmarks, warnings, error);
+    if (!aligned)
+      return fail("target: " + error);
+    for (const auto& warning : warnings)
+      std::cerr << "harmonic-transfer: warning: " << target.path << ": " << warning << "\n";
+    targetMesh = vtkUnstructuredGrid::SafeDownCast(aligned);
+  }
+  const double sourceSeconds = source.seconds, targetSeconds = target.seconds;
   Messages messages;
   vtkNew<vtkHTStructureTransfer> transfer;
   messages.watch(transfer);
   progress.watch(transfer, "transfer");
-  transfer->SetInputData(0, source);
-  transfer->SetInputData(1, target);
+  transfer->SetInputData(0, sourceMesh);
+  transfer->SetInputData(1, targetMesh);
   transfer->SetInputData(2, structure);
   transfer->SetArapIterations(int(iterations));
   transfer->SetArapPositionalWeight(weight);
@@ -426,8 +616,8 @@ int transferCommand(int argc, char** argv)
     return fail(error);
   vtkNew<vtkHTMorph> morph;
   messages.watch(morph);
-  morph->SetInputDataObject(0, source);
-  morph->SetInputDataObject(1, target);
+  morph->SetInputDataObject(0, sourceMesh);
+  morph->SetInputDataObject(1, targetMesh);
   morph->SetInputConnection(2, transfer->GetOutputPort());
   morph->SetNumberOfFrames(int(frames));
   std::ostringstream pvd;
@@ -476,11 +666,51 @@ int transferCommand(int argc, char** argv)
         energies.push_back(e->GetComponent(i, 0));
     json.array("arap_energy", energies);
     json.value("direct_vs_arap_max_displacement", fieldOf(moved, "DirectVsArapMaxDisplacement"));
-    json.value("source_vertices", (long long)source->GetNumberOfPoints());
-    json.value("target_vertices", (long long)target->GetNumberOfPoints());
-    json.value("source_inverted_tetrahedra", (long long)fieldOf(source, "InvertedTetrahedra"));
-    json.value("target_inverted_tetrahedra", (long long)fieldOf(target, "InvertedTetrahedra"));
+    json.value("source_vertices", (long long)sourceMesh->GetNumberOfPoints());
+    json.value("target_vertices", (long long)targetMesh->GetNumberOfPoints());
+    json.value("source_inverted_tetrahedra", (long long)fieldOf(sourceMesh, "InvertedTetrahedra"));
+    json.value("target_inverted_tetrahedra", (long long)fieldOf(targetMesh, "InvertedTetrahedra"));
     json.value("frames", frames);
+    {
+      // The correspondence used: the alignment, both frames and their angle after it.
+      vtkFieldData* m = moved->GetFieldData();
+      vtkFieldData* t = targetMesh->GetFieldData();
+      const auto values = [](vtkFieldData* fields, const char* name, int count) {
+        std::vector<double> out(size_t(count), 0.0);
+        vtkDataArray* a = fields->GetArray(name);
+        for (int k = 0; a && k < count && k < a->GetNumberOfValues(); ++k)
+          out[size_t(k)] = a->GetComponent(k / a->GetNumberOfComponents(), k % a->GetNumberOfComponents());
+        return out;
+      };
+      const auto frameRule = [&](const TransferShape& shape) -> std::string {
+        if (shape.given)
+          return "given (volume.vtu)";
+        if (shape.options.alignTo && shape.options.align != vtkHTAlign::None)
+          return "aligned";
+        return kFrameNames[shape.options.frame];
+      };
+      json.beginObject("correspondence");
+      json.value("align", alignName);
+      json.value("source_frame_rule", frameRule(source));
+      json.value("target_frame_rule", frameRule(target));
+      json.value("user_labels_source", !source.patches.empty());
+      json.value("user_labels_target", !target.patches.empty());
+      json.array("source_frame", values(m, "SourceFrame", 9));
+      json.array("target_frame", values(m, "TargetFrame", 9));
+      json.array("alignment_rotation", values(m, "AlignmentRotation", 9));
+      json.value("alignment_scale", t->GetArray("AlignmentScale") ? fieldOf(targetMesh, "AlignmentScale") : 1.0);
+      json.array("alignment_translation", values(t, "AlignmentTranslation", 3));
+      json.value("alignment_rms_of_diagonal", fieldOf(targetMesh, "AlignmentRms"));
+      vtkAbstractArray* ambiguity = t->GetAbstractArray("AlignmentAmbiguity");
+      json.value("alignment_ambiguity",
+        ambiguity && ambiguity->GetNumberOfValues() > 0 ? ambiguity->GetVariantValue(0).ToString() : std::string());
+      json.value("frames_compared", fieldOf(moved, "FramesCompared") == 1.0);
+      json.value("frame_angle_deg", fieldOf(moved, "FrameAngle"));
+      json.value("frame_warning_deg", ht::FrameAngleWarningDegrees);
+      json.value("frames_agree", fieldOf(moved, "FramesCompared") == 1.0 &&
+          fieldOf(moved, "FrameAngle") <= ht::FrameAngleWarningDegrees);
+      json.endObject();
+    }
     json.beginObject("timings_s");
     json.value("parameterize_source", sourceSeconds);
     json.value("parameterize_target", targetSeconds);
@@ -497,7 +727,8 @@ int transferCommand(int argc, char** argv)
   if (!out.commit(error))
     return fail(error);
   for (const auto& warning : messages.warnings)
-    std::cerr << "harmonic-transfer: warning: " << warning << "\n";
+    if (warning.rfind("Morph: the source's and the target's frames", 0) != 0) // the transfer said it
+      std::cerr << "harmonic-transfer: warning: " << warning << "\n";
   std::cout << "transferred " << moved->GetNumberOfPoints() << " structure vertices ("
             << fieldOf(moved, "OutsideSource") << " outside the source, "
             << fieldOf(moved, "OutsideTarget") << " not located in the target) in " << total

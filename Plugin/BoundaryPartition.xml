@@ -40,8 +40,9 @@
           <Entry value="1" text="World Axes"/>
           <Entry value="2" text="Rotation"/>
           <Entry value="3" text="Search"/>
+          <Entry value="4" text="Aligned"/>
         </EnumerationDomain>
-        <Documentation>Axes u, v, w of the cuboid: front = +u, back = -u, left = +v, right = -v, top = +w, bottom = -w. Principal Axes: the shape's principal axes, each matched to the nearest of x, y, z (so shapes posed alike get the same labels); World Axes: u = x, v = y, w = z; Rotation: the world axes turned by Frame Rotation; Search: the principal axes and 11 turns of them, each partitioned and solved, the one whose cuboid map is left with the fewest inverted tetrahedra after the bijectivity repair wins (about 13 times the cost of one solve; the candidates are in the field data FrameSearch*).</Documentation>
+        <Documentation>Axes u, v, w of the cuboid: front = +u, back = -u, left = +v, right = -v, top = +w, bottom = -w. Principal Axes: the shape's principal axes, each matched to the nearest of x, y, z (so shapes posed alike get the same labels); World Axes: u = x, v = y, w = z; Rotation: the world axes turned by Frame Rotation; Search: the principal axes and 11 turns of them, each partitioned and solved, the one whose cuboid map is left with the fewest inverted tetrahedra after the bijectivity repair wins (about 13 times the cost of one solve; the candidates are in the field data FrameSearch*); Aligned: the frame HT Align wrote on the input (AlignedFrame, the source's frame carried over by the alignment), so that a transfer's target gets a layout that corresponds to the source's.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="FrameRotation" label="Frame Rotation" command="SetFrameRotation" number_of_elements="3" default_values="0 0 0">
         <DoubleRangeDomain name="range" min="-360 -360 -360" max="360 360 360"/>

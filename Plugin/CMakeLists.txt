@@ -11,6 +11,7 @@ paraview_add_plugin(HarmonicTransfer
     HexMesh.xml
     FieldTransfer.xml
     Checkerboard.xml
+    Align.xml
   XML_DOCUMENTATION OFF)
 
 # The colour-map presets ship next to the plugin library; ParaView has no way for a plugin

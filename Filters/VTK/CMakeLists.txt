@@ -7,7 +7,8 @@ set(classes
   vtkHTMorph
   vtkHTHexMesh
   vtkHTFieldTransfer
-  vtkHTCheckerboard)
+  vtkHTCheckerboard
+  vtkHTAlign)
 
 vtk_module_add_module(HarmonicTransfer::Filters
   CLASSES ${classes}

@@ -26,6 +26,8 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -287,7 +289,29 @@ int vtkHTBoundaryPartition::RequestData(
                         << "': no labels are locked.");
     }
   }
+  Eigen::Matrix3d aligned = Eigen::Matrix3d::Identity();
+  if (this->Frame == Aligned)
+  {
+    vtkDataArray* given = input->GetFieldData()->GetArray("AlignedFrame");
+    if (!given || given->GetNumberOfComponents() * given->GetNumberOfTuples() < 9)
+    {
+      vtkErrorMacro("Frame = Aligned needs the field AlignedFrame (9 values) on the input: "
+                    "run HT Align on it first.");
+      return 0;
+    }
+    for (int k = 0; k < 9; ++k)
+      aligned(k / 3, k % 3) = given->GetComponent(0, k);
+    // Re-orthonormalized: a frame read back from a file has lost digits.
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(aligned, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    aligned = svd.matrixU() * svd.matrixV().transpose();
+    if (!aligned.allFinite() || aligned.determinant() < 0.5)
+    {
+      vtkErrorMacro("The AlignedFrame field is not a rotation.");
+      return 0;
+    }
+  }
   Eigen::Matrix3d frame = this->Frame == WorldAxes ? Eigen::Matrix3d::Identity()
+    : this->Frame == Aligned ? aligned
     : this->Frame == Rotation
     ? ht::frameFromRotation(ht::rotationFromAngles(
         Eigen::Vector3d(this->FrameRotation[0], this->FrameRotation[1], this->FrameRotation[2])))

@@ -25,6 +25,10 @@
  *   (the index chosen) and FrameSearchSeconds (ht::searchFrame, FrameSearch.h).
  * Output 1: the boundary surface (vtkPolyData) with the cell array "PatchId".
  *
+ * Frame = Aligned takes the frame from input 0's field data AlignedFrame (9 values, rows
+ * u, v, w), written by vtkHTAlign: the source's frame carried over by the alignment, so
+ * that a transfer's two layouts correspond; an input without it is an error.
+ *
  * The layout is checked (six disks, cube adjacency, opposite patches never touching,
  * 8 corners); an invalid layout is an error naming the failed rule.
  */
@@ -51,7 +55,8 @@ public:
     PrincipalAxes = 0, ///< principal axes of the surface, matched to x, y, z (default)
     WorldAxes = 1,     ///< u = x, v = y, w = z
     Rotation = 2,      ///< the world axes turned by FrameRotation
-    Search = 3         ///< the principal axes and 11 turns of them: the one whose map folds least
+    Search = 3,        ///< the principal axes and 11 turns of them: the one whose map folds least
+    Aligned = 4        ///< the input's field data AlignedFrame (vtkHTAlign): the source's frame carried over
   };
 
   ///@{
@@ -60,7 +65,7 @@ public:
   ///@}
 
   ///@{
-  vtkSetClampMacro(Frame, int, PrincipalAxes, Search);
+  vtkSetClampMacro(Frame, int, PrincipalAxes, Aligned);
   vtkGetMacro(Frame, int);
   ///@}
 

@@ -11,7 +11,12 @@
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
+#include <string>
+#include <vector>
+
 class vtkDataArray;
+class vtkDataObject;
+class vtkFieldData;
 class vtkStaticCellLocator;
 class vtkUnstructuredGrid;
 
@@ -62,8 +67,32 @@ private:
 
   vtkSmartPointer<vtkUnstructuredGrid> Source, Target, TargetParameter;
   vtkSmartPointer<vtkStaticCellLocator> SourceLocator, TargetLocator, TargetParameterLocator;
+  std::vector<vtkIdType> SourceNeighbours, TargetNeighbours; // faceNeighbours: 4 per tet
   vtkDataArray* SourceUVW = nullptr;
   double Scale = 1.0;
+};
+
+// Whether the two layouts a transfer uses correspond: the angle between the source's
+// PartitionFrame and the target's brought into the source's pose by the target's
+// AlignmentRotation (vtkHTAlign; the identity when the target was not aligned). Every
+// filter that uses two cuboid maps checks it (docs/decisions.md).
+struct vtkHTFrameCheck
+{
+  bool Available = false;  // both meshes carry a PartitionFrame
+  double SourceFrame[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }; // rows u, v, w
+  double TargetFrame[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  double Rotation[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };    // row-major
+  double Angle = 0;        // degrees
+  std::string Alignment = "none"; // the target's AlignmentMethod
+  bool UserLabels = false; // a layout is the user's labels: the frames do not decide it
+
+  void Check(vtkDataObject* source, vtkDataObject* target);
+  // A sentence when the frames disagree by more than ht::FrameAngleWarningDegrees (or
+  // cannot be compared), "" otherwise.
+  std::string Warning() const;
+  // SourceFrame, TargetFrame (9 values each), AlignmentRotation, FrameAngle,
+  // FrameAlignment, FramesCompared (1 when both frames were there), FrameWarningDegrees.
+  void AddFields(vtkFieldData* fields) const;
 };
 
 #endif

@@ -6,6 +6,7 @@
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -76,6 +77,18 @@ int vtkHTFieldTransfer::RequestData(
     return 0;
   }
   output->ShallowCopy(target);
+  {
+    // The check's fields go on a copy: the target's own field data is left as it is.
+    vtkNew<vtkFieldData> fields;
+    fields->ShallowCopy(target->GetFieldData());
+    output->SetFieldData(fields);
+    vtkHTFrameCheck frames;
+    frames.Check(source, target);
+    frames.AddFields(fields);
+    const std::string frameWarning = frames.Warning();
+    if (!frameWarning.empty())
+      vtkWarningMacro(<< "Field transfer: " << frameWarning << ".");
+  }
   vtkDataArray* uvw = target->GetPointData()->GetArray("UVW");
   const vtkIdType np = target->GetNumberOfPoints();
   std::vector<double> parameters(static_cast<size_t>(3 * np));

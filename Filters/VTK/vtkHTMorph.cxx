@@ -115,6 +115,11 @@ int vtkHTMorph::RequestData(
       vtkErrorMacro(<< "Morph: " << (ok ? tetsOk.message : ok.message));
       return 0;
     }
+    vtkHTFrameCheck frames;
+    frames.Check(source, target);
+    const std::string frameWarning = frames.Warning();
+    if (!frameWarning.empty())
+      vtkWarningMacro(<< "Morph: " << frameWarning << ".");
     const vtkIdType n = source->GetNumberOfPoints();
     ht::Points parameters(n, 3);
     for (vtkIdType i = 0; i < n; ++i)

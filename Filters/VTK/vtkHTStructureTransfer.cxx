@@ -209,10 +209,16 @@ int vtkHTStructureTransfer::RequestData(
     vtkErrorMacro(<< "Structure transfer: " << ok.message);
     return 0;
   }
+  vtkHTFrameCheck frames;
+  frames.Check(source, target);
+  const std::string frameWarning = frames.Warning();
+  if (!frameWarning.empty())
+    vtkWarningMacro(<< "Structure transfer: " << frameWarning << ".");
   if (auto* surface = vtkPolyData::SafeDownCast(structure))
   {
     if (!this->TransferSurface(surface, vtkPolyData::SafeDownCast(output), map, 0.1, 1.0))
       return 0;
+    frames.AddFields(output->GetFieldData());
     this->UpdateProgress(1.0);
     return 1;
   }
@@ -251,6 +257,7 @@ int vtkHTStructureTransfer::RequestData(
   vtkHTCoreAdapter::setField(outBlocks->GetFieldData(), "StructureVertices", vertices);
   vtkHTCoreAdapter::setField(outBlocks->GetFieldData(), "OutsideSource", outsideSource);
   vtkHTCoreAdapter::setField(outBlocks->GetFieldData(), "OutsideTarget", outsideTarget);
+  frames.AddFields(outBlocks->GetFieldData());
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -10,7 +10,12 @@
  *   "DirectTransfer" (x2 = f2^-1(f1(x1))), "Displacement" (I2 - I1), "ArapEnergy" (the
  *   one-ring rigidity energy), "UVW" (the points' parameters) and "TransferStatus"
  *   (0 mapped, 1 outside M1, 2 not in M2's parameter mesh: closest cells used), and field
- *   data with the counts, the ARAP energy per iteration and the timings.
+ *   data with the counts, the ARAP energy per iteration and the timings, and the check
+ *   of the two layouts (vtkHTFrameCheck): SourceFrame, TargetFrame (PartitionFrame of each,
+ *   rows u, v, w), AlignmentRotation (the target's, from vtkHTAlign, or the identity),
+ *   FrameAngle (degrees between the frames after alignment), FrameAlignment,
+ *   FramesCompared, FrameWarningDegrees. Frames further apart than
+ *   ht::FrameAngleWarningDegrees (5) give a warning: the layouts do not correspond.
  *
  * The direct transfer is refined by as-rigid-as-possible deformation (Sorkine & Alexa):
  * starting from I1, ArapIterations local/global iterations with soft positional

@@ -18,6 +18,12 @@ target_compile_definitions(TestTransfer PRIVATE HT_SHARED_DATA_DIR="${HT_SHARED_
   HT_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
 gtest_discover_tests(TestTransfer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS transfer)
 
+add_executable(TestCorrespondence TestCorrespondence.cxx)
+target_link_libraries(TestCorrespondence PRIVATE HarmonicTransferApp GTest::gtest_main VTK::IOXML
+  VTK::FiltersSources VTK::FiltersGeneral VTK::CommonTransforms VTK::CommonExecutionModel)
+target_compile_definitions(TestCorrespondence PRIVATE HT_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
+gtest_discover_tests(TestCorrespondence DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "transfer;correspondence")
+
 add_executable(TestProgress TestProgress.cxx)
 target_link_libraries(TestProgress PRIVATE HarmonicTransfer::Filters GTest::gtest_main VTK::FiltersSources
   VTK::FiltersGeneral VTK::CommonExecutionModel)
@@ -46,6 +52,9 @@ add_test(NAME cli.memory_guard
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_memory_guard.sh" $<TARGET_FILE:harmonic-transfer>
     "${CMAKE_SOURCE_DIR}/Data/blob.vtp")
 set_tests_properties(cli.memory_guard PROPERTIES LABELS cli)
+add_test(NAME cli.transfer_correspondence
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_transfer_correspondence.sh" $<TARGET_FILE:harmonic-transfer>)
+set_tests_properties(cli.transfer_correspondence PROPERTIES LABELS "cli;correspondence")
 add_test(NAME cli.bad_inputs
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_bad_inputs.sh" $<TARGET_FILE:harmonic-transfer>)
 add_test(NAME cli.partition_options
