@@ -20,8 +20,9 @@ gtest_discover_tests(TestTransfer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS transfe
 
 add_executable(TestCorrespondence TestCorrespondence.cxx)
 target_link_libraries(TestCorrespondence PRIVATE HarmonicTransferApp GTest::gtest_main VTK::IOXML
-  VTK::FiltersSources VTK::FiltersGeneral VTK::CommonTransforms VTK::CommonExecutionModel)
-target_compile_definitions(TestCorrespondence PRIVATE HT_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
+  VTK::FiltersSources VTK::FiltersGeneral VTK::FiltersCore VTK::CommonTransforms VTK::CommonExecutionModel)
+target_compile_definitions(TestCorrespondence PRIVATE HT_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/Data"
+  HT_SHARED_DATA_DIR="${HT_SHARED_DATA_DIR}")
 gtest_discover_tests(TestCorrespondence DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "transfer;correspondence")
 
 add_executable(TestProgress TestProgress.cxx)

@@ -5,6 +5,8 @@
 #include "SurfaceIO.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCleanPolyData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkHTAlign.h"
@@ -515,3 +517,115 @@ TEST(Correspondence, MirrorSymmetricShapesWarnThatTheMomentsLeaveTheTurnOpen)
   EXPECT_LT(field(align->GetOutputDataObject(0), "AlignmentRms"), 1e-6);
   EXPECT_NEAR(field(align->GetOutputDataObject(0), "AlignmentScale"), 1.0 / 1.3, 1e-9);
 }
+
+// The similarity copy of every shared mesh: its own tet mesh turned, scaled and moved,
+// aligned by the moments (harmonic map: the test is about the frame). The structure is a
+// cloud of tet centroids, so that it lies inside whatever the shape; the reference is the
+// similarity of its transfer onto the source itself.
+class SharedMeshCopy : public ::testing::TestWithParam<const char*>
+{
+};
+
+TEST_P(SharedMeshCopy, MomentsAlignmentGivesTheSimilarityOfTheTransfer)
+{
+  const std::string path = std::string(HT_SHARED_DATA_DIR) + "/" + GetParam() + ".obj";
+  std::string error;
+  vtkSmartPointer<vtkDataObject> data = readMesh(path, error);
+  if (!data)
+    GTEST_SKIP() << "the shared data folder is absent (" << path << ")";
+  vtkNew<vtkCleanPolyData> clean; // the OBJ reader splits vertices at texture seams
+  clean->SetInputData(asSurface(data));
+  clean->Update();
+  Shape source{ nullptr, tetrahedralized(clean->GetOutput(), 0) };
+  ASSERT_GT(source.tets->GetNumberOfCells(), 0);
+  const Eigen::Matrix4d similarity = similarityCopy();
+  Shape target{ nullptr, transformed(source.tets.Get(), similarity) };
+  vtkSmartPointer<vtkUnstructuredGrid> sourceMap = parameterized(source, true);
+  vtkSmartPointer<vtkUnstructuredGrid> targetMap =
+    parameterized(target, true, sourceMap, vtkHTAlign::Moments);
+  ASSERT_NE(sourceMap, nullptr);
+  ASSERT_NE(targetMap, nullptr);
+  // Where the harmonic map folds, f^-1 is many-valued: a point there may come back from
+  // either sheet, and 1e-11 of difference in (u, v, w) decides which (bunny: one point of
+  // 400, 331 inverted tets). So the cloud keeps two rings of vertices away from them.
+  const vtkIdType tets = sourceMap->GetNumberOfCells();
+  vtkDataArray* uvw = sourceMap->GetPointData()->GetArray("UVW");
+  std::vector<char> nearFold(size_t(sourceMap->GetNumberOfPoints()), 0);
+  std::vector<vtkIdType> corners(size_t(4 * tets));
+  for (vtkIdType c = 0; c < tets; ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    sourceMap->GetCellPoints(c, n, ids);
+    Eigen::Vector3d p[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      corners[size_t(4 * c + k)] = ids[k];
+      uvw->GetTuple(ids[k], p[k].data());
+    }
+    if ((p[1] - p[0]).dot((p[2] - p[0]).cross(p[3] - p[0])) <= 0)
+      for (int k = 0; k < 4; ++k)
+        nearFold[size_t(ids[k])] = 1;
+  }
+  for (int ring = 0; ring < 2; ++ring)
+  {
+    std::vector<char> grown = nearFold;
+    for (vtkIdType c = 0; c < tets; ++c)
+    {
+      bool touches = false;
+      for (int k = 0; k < 4; ++k)
+        touches = touches || nearFold[size_t(corners[size_t(4 * c + k)])];
+      if (touches)
+        for (int k = 0; k < 4; ++k)
+          grown[size_t(corners[size_t(4 * c + k)])] = 1;
+    }
+    nearFold = grown;
+  }
+  vtkNew<vtkPoints> centroids;
+  int skipped = 0;
+  const vtkIdType stride = std::max<vtkIdType>(1, tets / 400);
+  for (vtkIdType c = 0; c < tets; c += stride)
+  {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    bool fold = false;
+    for (int k = 0; k < 4; ++k)
+    {
+      Eigen::Vector3d x;
+      sourceMap->GetPoint(corners[size_t(4 * c + k)], x.data());
+      centroid += x / 4.0;
+      fold = fold || nearFold[size_t(corners[size_t(4 * c + k)])];
+    }
+    if (fold)
+      ++skipped;
+    else
+      centroids->InsertNextPoint(centroid.data());
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(centroids);
+  const auto carry = [&](vtkUnstructuredGrid* to) {
+    vtkNew<vtkHTStructureTransfer> filter;
+    filter->SetInputData(0, sourceMap);
+    filter->SetInputData(1, to);
+    filter->SetInputData(2, cloud);
+    filter->SetArapIterations(0);
+    filter->Update();
+    return vtkSmartPointer<vtkPolyData>(vtkPolyData::SafeDownCast(filter->GetOutputDataObject(0)));
+  };
+  vtkSmartPointer<vtkPolyData> itself = carry(sourceMap);
+  vtkSmartPointer<vtkPolyData> moved = carry(targetMap);
+  const double size = diagonal(targetMap);
+  const double off = deviation(itself, asFunction(similarity), moved);
+  std::cout << GetParam() << ": " << sourceMap->GetNumberOfPoints() << " vertices, "
+            << centroids->GetNumberOfPoints() << " structure points (" << skipped
+            << " near a fold left out), frame angle " << field(moved, "FrameAngle")
+            << " deg, off by " << off / size << " of the diagonal\n";
+  EXPECT_GT(centroids->GetNumberOfPoints(), 100);
+  EXPECT_LT(field(moved, "FrameAngle"), 1e-6);
+  EXPECT_LT(off, 1e-6 * size);
+}
+
+INSTANTIATE_TEST_SUITE_P(Correspondence, SharedMeshCopy,
+  ::testing::Values("bunny", "fandisk", "mannequin", "max-planck", "spot"));
+// armadillo (95k vertices) takes 30 s: run it with --gtest_also_run_disabled_tests
+// (measured: 1.6e-7 of the diagonal, 333 points, docs/decisions.md).
+INSTANTIATE_TEST_SUITE_P(DISABLED_Armadillo, SharedMeshCopy, ::testing::Values("armadillo"));
