@@ -5,6 +5,7 @@
 #include "Pipeline.h"
 #include "SurfaceIO.h"
 #include "Tetrahedralize.h"
+#include "vtkHTAlign.h"
 #include "vtkHTStructureTransfer.h"
 
 #include "vtkDataArray.h"
@@ -150,6 +151,8 @@ int benchCommand(int argc, char** argv)
     ParameterizeResult targetResult;
     ParameterizeOptions targetOptions;
     targetOptions.targetVertices = target;
+    targetOptions.alignTo = last.volume; // as `transfer` does by default: the source's frame carried over
+    targetOptions.align = vtkHTAlign::Icp;
     if (!parameterize(asSurface(targetData), nullptr, targetOptions, targetResult, error))
       return fail("target: " + error);
     vtkSmartPointer<vtkPolyData> structure = asSurface(structureData);

@@ -99,6 +99,9 @@ if (HT_BUILD_PLUGIN AND HT_PVPYTHON AND HT_XVFB_RUN)
   add_test(NAME python.partition_controls
     COMMAND "${HT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/../Python/test_partition_controls.py")
   set_tests_properties(python.partition_controls PROPERTIES ENVIRONMENT "${ht_python_env}" LABELS python)
+  add_test(NAME python.align
+    COMMAND "${HT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/../Python/test_align.py")
+  set_tests_properties(python.align PROPERTIES ENVIRONMENT "${ht_python_env}" LABELS "python;correspondence")
   set_tests_properties(python.plugin_pipeline python.morph_animation python.wrapped_module PROPERTIES
     ENVIRONMENT "${ht_python_env}" LABELS python)
   # xvfb-run -a picks a free display racily: tests that start an X server run one at a time.
