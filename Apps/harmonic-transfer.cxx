@@ -693,17 +693,21 @@ int transferCommand(int argc, char** argv)
       json.value("align", alignName);
       json.value("source_frame_rule", frameRule(source));
       json.value("target_frame_rule", frameRule(target));
-      json.value("user_labels_source", !source.patches.empty());
-      json.value("user_labels_target", !target.patches.empty());
+      const auto text = [](vtkFieldData* fields, const char* name) {
+        vtkAbstractArray* a = fields->GetAbstractArray(name);
+        return a && a->GetNumberOfValues() > 0 ? a->GetVariantValue(0).ToString() : std::string();
+      };
+      json.value("source_partition_method", text(sourceMesh->GetFieldData(), "PartitionMethod"));
+      json.value("target_partition_method", text(t, "PartitionMethod"));
+      json.value("user_labels_source", text(sourceMesh->GetFieldData(), "PartitionMethod") == "user labels");
+      json.value("user_labels_target", text(t, "PartitionMethod") == "user labels");
       json.array("source_frame", values(m, "SourceFrame", 9));
       json.array("target_frame", values(m, "TargetFrame", 9));
       json.array("alignment_rotation", values(m, "AlignmentRotation", 9));
       json.value("alignment_scale", t->GetArray("AlignmentScale") ? fieldOf(targetMesh, "AlignmentScale") : 1.0);
       json.array("alignment_translation", values(t, "AlignmentTranslation", 3));
       json.value("alignment_rms_of_diagonal", fieldOf(targetMesh, "AlignmentRms"));
-      vtkAbstractArray* ambiguity = t->GetAbstractArray("AlignmentAmbiguity");
-      json.value("alignment_ambiguity",
-        ambiguity && ambiguity->GetNumberOfValues() > 0 ? ambiguity->GetVariantValue(0).ToString() : std::string());
+      json.value("alignment_ambiguity", text(t, "AlignmentAmbiguity"));
       json.value("frames_compared", fieldOf(moved, "FramesCompared") == 1.0);
       json.value("frame_angle_deg", fieldOf(moved, "FrameAngle"));
       json.value("frame_warning_deg", ht::FrameAngleWarningDegrees);

@@ -6,6 +6,7 @@
 #   (frame angle ~0, frames_agree);
 #   --align none, --frame world with --target-frame-rotation 0,0,30 on the same shape: one
 #   warning on stderr and the 30 degrees in report.json;
+#   --source-patches and --target-locked-patches reach their shape;
 #   bad landmark files and conflicting options: one error line, exit 1, nothing written.
 set -eu
 cli="$1"
@@ -108,6 +109,23 @@ if [ "$(grep -c "harmonic-transfer: warning: .*disagree by 30 degrees" "$work/er
   echo "FAIL: expected one warning for frames 30 degrees apart:"; cat "$work/err_turned.txt"; exit 1
 fi
 check_report "$work/out_turned/report.json" 30 0 0
+
+# Labels for one shape: the source's own partition given back as its labels, the target's
+# labels locked (all free here); the report says whose labels were the user's.
+"$cli" parameterize --input "$work/shape.obj" --output "$work/param" --map harmonic --target-vertices 1500 >/dev/null 2>&1
+triangles=$(grep -c '^f ' "$work/shape.obj")
+yes -- -1 | head -n "$triangles" >"$work/free.txt"
+"$cli" transfer --source "$work/shape.obj" --target "$work/copy.obj" --source-patches "$work/param/patches.vtp" \
+  --target-locked-patches "$work/free.txt" "${common[@]}" --output "$work/out_labels" >/dev/null 2>"$work/err_labels.txt"
+/usr/bin/python3 - "$work/out_labels/report.json" <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1]))["correspondence"]
+assert c["user_labels_source"] is True and c["user_labels_target"] is False, c
+assert c["source_partition_method"] == "user labels", c
+assert c["target_partition_method"] != "user labels", c
+assert c["target_frame_rule"] == "aligned", c
+print("labels ok")
+PY
 
 # Bad input: one error line, exit 1, no output folder.
 printf '0,0,0\n1,0,0\n0,1,0\n' >"$work/three.csv"
