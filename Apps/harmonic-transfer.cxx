@@ -718,6 +718,7 @@ int transferCommand(int argc, char** argv)
     json.beginObject("timings_s");
     json.value("parameterize_source", sourceSeconds);
     json.value("parameterize_target", targetSeconds);
+    json.value("align_target", fieldOf(targetMesh, "AlignmentSeconds"));
     json.value("locate", fieldOf(moved, "LocateSeconds"));
     json.value("direct", fieldOf(moved, "DirectSeconds"));
     json.value("arap", fieldOf(moved, "ArapSeconds"));

@@ -3,6 +3,7 @@
 #include "Alignment.h"
 #include "BoundarySurface.h"
 #include "vtkHTCoreAdapter.h"
+#include "vtkHTParallel.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -24,6 +25,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -239,12 +241,19 @@ void setMatrix(vtkFieldData* fields, const char* name, const Eigen::Matrix3d& m)
 int vtkHTAlign::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPointSet* target = vtkPointSet::GetData(inputVector[0]);
-  vtkPointSet* source = vtkPointSet::GetData(inputVector[1]);
-  vtkDataSet* sourceLandmarks = vtkDataSet::GetData(inputVector[2]);
-  vtkDataSet* targetLandmarks = vtkDataSet::GetData(inputVector[3]);
+  // As every filter here (decisions.md §15): the whole shapes on rank 0.
+  const vtkSmartPointer<vtkPointSet> target =
+    vtkHTParallel::gatherOnRoot(vtkPointSet::GetData(inputVector[0]));
+  const vtkSmartPointer<vtkPointSet> source =
+    vtkHTParallel::gatherOnRoot(vtkPointSet::GetData(inputVector[1]));
+  const vtkSmartPointer<vtkDataSet> sourceLandmarks =
+    vtkHTParallel::gatherOnRoot(vtkDataSet::GetData(inputVector[2]));
+  const vtkSmartPointer<vtkDataSet> targetLandmarks =
+    vtkHTParallel::gatherOnRoot(vtkDataSet::GetData(inputVector[3]));
   vtkPointSet* output = vtkPointSet::GetData(outputVector, 0);
   vtkPointSet* moved = vtkPointSet::GetData(outputVector, 1);
+  if (!vtkHTParallel::isRoot())
+    return 1;
   if (!target || target->GetNumberOfPoints() == 0)
   {
     vtkWarningMacro("Empty target: nothing to align.");
@@ -255,6 +264,7 @@ int vtkHTAlign::RequestData(
     vtkErrorMacro("The source (input 1) is empty: it is the shape the target is aligned to.");
     return 0;
   }
+  const auto start = std::chrono::steady_clock::now();
   output->ShallowCopy(target);
   ht::Similarity similarity;
   std::string ambiguity;
@@ -360,6 +370,8 @@ int vtkHTAlign::RequestData(
   vtkHTCoreAdapter::setField(fields, "AlignmentRms",
     this->Method == None ? 0.0 : rmsDistance(targetShape, similarity, locator) / sourceShape.diagonal);
   vtkHTCoreAdapter::setField(fields, "AlignmentAmbiguity", ambiguity);
+  vtkHTCoreAdapter::setField(fields, "AlignmentSeconds",
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   if (vtkDataArray* frame = source->GetFieldData()->GetArray("PartitionFrame"))
   {
     if (frame->GetNumberOfComponents() * frame->GetNumberOfTuples() < 9)

@@ -16,7 +16,8 @@
  *   AlignmentRotation (9 values, row-major), AlignmentTranslation (3): the similarity
  *   x_source = scale R x_target + t; AlignmentRms (root mean square distance of the
  *   target's boundary vertices, so moved, to the source's boundary, relative to the
- *   source's bounding-box diagonal); AlignmentAmbiguity (a sentence, or empty) and, when
+ *   source's bounding-box diagonal); AlignmentAmbiguity (a sentence, or empty),
+ *   AlignmentSeconds and, when
  *   the source has a PartitionFrame, AlignedFrame (9 values): PartitionFrame * R, the
  *   frame vtkHTBoundaryPartition uses with Frame = Aligned.
  * Output 1: the target moved onto the source by the similarity (to look at the fit).
