@@ -271,6 +271,9 @@ TEST(Correspondence, SimilarityCopyOfTheOwnTetMeshIsExactWithMomentsAndIcp)
   vtkSmartPointer<vtkUnstructuredGrid> unaligned = parameterized(target, true);
   Messages messages;
   vtkSmartPointer<vtkPolyData> moved = transfer(sourceMap, unaligned, structure, &messages);
+  std::cout << "none: frame angle " << field(moved, "FrameAngle") << " deg, off by "
+            << deviation(itself, asFunction(similarity), moved, "DirectTransfer") / size
+            << " of the diagonal (the principal axes followed the turn)\n";
   EXPECT_NEAR(field(moved, "FrameAngle"), 40.0, 1e-6);
   EXPECT_TRUE(messages.warned("disagree by 40 degrees"));
 }
