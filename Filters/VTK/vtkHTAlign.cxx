@@ -219,22 +219,10 @@ ht::Points pointsOf(vtkDataSet* data)
   return points;
 }
 
-void setVector(vtkFieldData* fields, const char* name, const double* values, int count)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->SetNumberOfComponents(count);
-  array->SetNumberOfTuples(1);
-  for (int k = 0; k < count; ++k)
-    array->SetComponent(0, k, values[k]);
-  fields->RemoveArray(name);
-  fields->AddArray(array);
-}
-
 void setMatrix(vtkFieldData* fields, const char* name, const Eigen::Matrix3d& m)
 {
   const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> rows = m;
-  setVector(fields, name, rows.data(), 9);
+  vtkHTCoreAdapter::setFieldTuple(fields, name, rows.data(), 9);
 }
 }
 
@@ -366,7 +354,7 @@ int vtkHTAlign::RequestData(
   vtkHTCoreAdapter::setField(fields, "AlignmentMethod", std::string(MethodName(this->Method)));
   vtkHTCoreAdapter::setField(fields, "AlignmentScale", similarity.scale);
   setMatrix(fields, "AlignmentRotation", similarity.rotation);
-  setVector(fields, "AlignmentTranslation", similarity.translation.data(), 3);
+  vtkHTCoreAdapter::setFieldTuple(fields, "AlignmentTranslation", similarity.translation.data(), 3);
   vtkHTCoreAdapter::setField(fields, "AlignmentRms",
     this->Method == None ? 0.0 : rmsDistance(targetShape, similarity, locator) / sourceShape.diagonal);
   vtkHTCoreAdapter::setField(fields, "AlignmentAmbiguity", ambiguity);

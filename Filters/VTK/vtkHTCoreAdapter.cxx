@@ -211,6 +211,18 @@ void setField(vtkFieldData* fields, const char* name, const std::string& value)
   fields->AddArray(array);
 }
 
+void setFieldTuple(vtkFieldData* fields, const char* name, const double* values, int count)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(count);
+  array->SetNumberOfTuples(1);
+  for (int k = 0; k < count; ++k)
+    array->SetComponent(0, k, values[k]);
+  fields->RemoveArray(name);
+  fields->AddArray(array);
+}
+
 double getField(vtkFieldData* fields, const char* name, double fallback)
 {
   vtkDataArray* array = fields ? fields->GetArray(name) : nullptr;

@@ -44,6 +44,8 @@ void addFormGradients(vtkPointSet* data, const ht::TetMesh& mesh, const Eigen::V
 
 void setField(vtkFieldData* fields, const char* name, double value);
 void setField(vtkFieldData* fields, const char* name, const std::string& value);
+// One tuple of count components (a frame, a matrix, a vector), replacing any array of that name.
+void setFieldTuple(vtkFieldData* fields, const char* name, const double* values, int count);
 double getField(vtkFieldData* fields, const char* name, double fallback);
 
 // A progress callback reporting through algorithm->UpdateProgress between first and

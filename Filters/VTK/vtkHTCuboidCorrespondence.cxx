@@ -339,18 +339,6 @@ bool readNine(vtkFieldData* fields, const char* name, double values[9])
   return true;
 }
 
-void addNine(vtkFieldData* fields, const char* name, const double values[9])
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->SetNumberOfComponents(9);
-  array->SetNumberOfTuples(1);
-  for (int k = 0; k < 9; ++k)
-    array->SetComponent(0, k, values[k]);
-  fields->RemoveArray(name);
-  fields->AddArray(array);
-}
-
 Eigen::Matrix3d matrixOf(const double values[9])
 {
   Eigen::Matrix3d m;
@@ -404,9 +392,9 @@ std::string vtkHTFrameCheck::Warning() const
 
 void vtkHTFrameCheck::AddFields(vtkFieldData* fields) const
 {
-  addNine(fields, "SourceFrame", this->SourceFrame);
-  addNine(fields, "TargetFrame", this->TargetFrame);
-  addNine(fields, "AlignmentRotation", this->Rotation);
+  vtkHTCoreAdapter::setFieldTuple(fields, "SourceFrame", this->SourceFrame, 9);
+  vtkHTCoreAdapter::setFieldTuple(fields, "TargetFrame", this->TargetFrame, 9);
+  vtkHTCoreAdapter::setFieldTuple(fields, "AlignmentRotation", this->Rotation, 9);
   vtkHTCoreAdapter::setField(fields, "FrameAngle", this->Angle);
   vtkHTCoreAdapter::setField(fields, "FrameAlignment", this->Alignment);
   vtkHTCoreAdapter::setField(fields, "FramesCompared", this->Available ? 1.0 : 0.0);
