@@ -541,7 +541,7 @@ int transferCommand(int argc, char** argv)
   if (align != vtkHTAlign::None && target.frameGiven)
     return fail("the target's frame is the source's carried over by --align " + alignName +
       ": --target-frame and --target-frame-rotation go with --align none");
-  if (align == vtkHTAlign::None && target.options.frame == 3)
+  if (align == vtkHTAlign::None && options.frame == 3 && !target.frameGiven)
     return fail("--frame search chooses a turn on the source alone; with --align none the "
                 "target's frame cannot follow it: align the target (--align moments, icp or "
                 "landmarks) or give its frame (--target-frame)");

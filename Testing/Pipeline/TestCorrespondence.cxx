@@ -278,42 +278,47 @@ TEST(Correspondence, SimilarityCopyOfTheOwnTetMeshIsExactWithMomentsAndIcp)
   EXPECT_TRUE(messages.warned("disagree by 40 degrees"));
 }
 
-TEST(Correspondence, SimilarityCopyOfTheOwnTetMeshIsExactWithTheDefaultMap)
+// The default map (optimized, one to one) on a coarser lopsided ellipsoid, so that its
+// three optimizations stay within seconds: the copy of the own tet mesh aligned by the
+// moments is exact, the copy meshed from its surface aligned by ICP (the CLI's default)
+// close.
+TEST(Correspondence, SimilarityCopyWithTheDefaultMap)
 {
-  Shape source{ nullptr, tetrahedralized(lopsidedBlob(), 2500) };
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(28);
+  sphere->SetPhiResolution(14);
+  sphere->SetRadius(1.0);
+  sphere->Update();
+  vtkSmartPointer<vtkPolyData> surface = deformed(sphere->GetOutput(), [](const Eigen::Vector3d& x) {
+    const Eigen::Vector3d e(1.5 * x[0], 1.0 * x[1], 0.8 * x[2]);
+    return Eigen::Vector3d(e[0] + 0.2 * e[1] * e[1], e[1], e[2] + 0.15 * e[0] * e[0]);
+  });
   const Eigen::Matrix4d similarity = similarityCopy();
-  Shape target{ nullptr, transformed(source.tets.Get(), similarity) };
+  Shape source{ nullptr, tetrahedralized(surface, 1500) };
   vtkSmartPointer<vtkUnstructuredGrid> sourceMap = parameterized(source, false);
-  vtkSmartPointer<vtkUnstructuredGrid> targetMap = parameterized(target, false, sourceMap, vtkHTAlign::Moments);
-  ASSERT_NE(targetMap, nullptr);
-  vtkSmartPointer<vtkPolyData> structure = ball(0.35, { 0.3, 0.1, -0.05 });
-  vtkSmartPointer<vtkPolyData> moved = transfer(sourceMap, targetMap, structure);
-  const double size = diagonal(target.tets);
-  const double off = deviation(structure, asFunction(similarity), moved, "DirectTransfer");
-  std::cout << "optimized map, moments: inverted " << field(sourceMap, "InvertedTetrahedra") << " / "
-            << field(targetMap, "InvertedTetrahedra") << ", off by " << off / size << " of the diagonal\n";
-  EXPECT_LT(off, 1e-6 * size);
-}
-
-TEST(Correspondence, SimilarityCopyMeshedFromItsSurfaceIsCloseWithTheDefaultMap)
-{
-  vtkSmartPointer<vtkPolyData> blob = lopsidedBlob();
-  const Eigen::Matrix4d similarity = similarityCopy();
-  Shape source{ blob, nullptr }, target{ transformed(blob.Get(), similarity), nullptr };
-  // The default map (optimized) on both, the target aligned by ICP (the CLI's default).
-  vtkSmartPointer<vtkUnstructuredGrid> sourceMap = parameterized(source, false);
-  vtkSmartPointer<vtkUnstructuredGrid> targetMap = parameterized(target, false, sourceMap, vtkHTAlign::Icp);
   ASSERT_NE(sourceMap, nullptr);
-  ASSERT_NE(targetMap, nullptr);
   vtkSmartPointer<vtkPolyData> structure = ball(0.35, { 0.3, 0.1, -0.05 });
-  Messages messages;
-  vtkSmartPointer<vtkPolyData> moved = transfer(sourceMap, targetMap, structure, &messages);
-  const double size = diagonal(targetMap);
-  const double off = deviation(structure, asFunction(similarity), moved);
-  std::cout << "meshed apart, optimized map, icp: frame angle " << field(moved, "FrameAngle")
-            << " deg, off by " << off / size << " of the diagonal\n";
+  const double size = diagonal(sourceMap) * 1.3;
+
+  Shape ownCopy{ nullptr, transformed(source.tets.Get(), similarity) };
+  vtkSmartPointer<vtkUnstructuredGrid> ownMap = parameterized(ownCopy, false, sourceMap, vtkHTAlign::Moments);
+  ASSERT_NE(ownMap, nullptr);
+  vtkSmartPointer<vtkPolyData> moved = transfer(sourceMap, ownMap, structure);
+  const double own = deviation(structure, asFunction(similarity), moved, "DirectTransfer");
+  std::cout << "optimized map, own tet mesh, moments: inverted " << field(sourceMap, "InvertedTetrahedra")
+            << " / " << field(ownMap, "InvertedTetrahedra") << ", off by " << own / size << " of the diagonal\n";
+  EXPECT_EQ(field(sourceMap, "InvertedTetrahedra"), 0);
+  EXPECT_LT(own, 1e-6 * size);
+
+  Shape meshedCopy{ transformed(surface.Get(), similarity), nullptr };
+  vtkSmartPointer<vtkUnstructuredGrid> meshedMap = parameterized(meshedCopy, false, sourceMap, vtkHTAlign::Icp);
+  ASSERT_NE(meshedMap, nullptr);
+  moved = transfer(sourceMap, meshedMap, structure);
+  const double meshed = deviation(structure, asFunction(similarity), moved);
+  std::cout << "optimized map, meshed apart, icp: frame angle " << field(moved, "FrameAngle")
+            << " deg, off by " << meshed / size << " of the diagonal\n";
   EXPECT_LT(field(moved, "FrameAngle"), 1e-3);
-  EXPECT_LT(off, 1e-2 * size);
+  EXPECT_LT(meshed, 1e-2 * size);
 }
 
 TEST(Correspondence, SimilarityCopyMeshedFromItsSurfaceIsCloseWithMoments)
