@@ -18,6 +18,13 @@ target_compile_definitions(TestTransfer PRIVATE HT_SHARED_DATA_DIR="${HT_SHARED_
   HT_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
 gtest_discover_tests(TestTransfer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS transfer)
 
+add_executable(TestCorrespondence TestCorrespondence.cxx)
+target_link_libraries(TestCorrespondence PRIVATE HarmonicTransferApp GTest::gtest_main VTK::IOXML
+  VTK::FiltersSources VTK::FiltersGeneral VTK::FiltersCore VTK::CommonTransforms VTK::CommonExecutionModel)
+target_compile_definitions(TestCorrespondence PRIVATE HT_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/Data"
+  HT_SHARED_DATA_DIR="${HT_SHARED_DATA_DIR}")
+gtest_discover_tests(TestCorrespondence DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "transfer;correspondence")
+
 add_executable(TestProgress TestProgress.cxx)
 target_link_libraries(TestProgress PRIVATE HarmonicTransfer::Filters GTest::gtest_main VTK::FiltersSources
   VTK::FiltersGeneral VTK::CommonExecutionModel)
@@ -50,6 +57,9 @@ add_test(NAME cli.optimize_time_limit
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_optimize_time_limit.sh" $<TARGET_FILE:harmonic-transfer>
     "${CMAKE_SOURCE_DIR}/Data/blob.vtp")
 set_tests_properties(cli.optimize_time_limit PROPERTIES LABELS cli)
+add_test(NAME cli.transfer_correspondence
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_transfer_correspondence.sh" $<TARGET_FILE:harmonic-transfer>)
+set_tests_properties(cli.transfer_correspondence PROPERTIES LABELS "cli;correspondence")
 add_test(NAME cli.bad_inputs
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_bad_inputs.sh" $<TARGET_FILE:harmonic-transfer>)
 add_test(NAME cli.partition_options
@@ -93,6 +103,9 @@ if (HT_BUILD_PLUGIN AND HT_PVPYTHON AND HT_XVFB_RUN)
   add_test(NAME python.partition_controls
     COMMAND "${HT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/../Python/test_partition_controls.py")
   set_tests_properties(python.partition_controls PROPERTIES ENVIRONMENT "${ht_python_env}" LABELS python)
+  add_test(NAME python.align
+    COMMAND "${HT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/../Python/test_align.py")
+  set_tests_properties(python.align PROPERTIES ENVIRONMENT "${ht_python_env}" LABELS "python;correspondence")
   set_tests_properties(python.plugin_pipeline python.morph_animation python.wrapped_module PROPERTIES
     ENVIRONMENT "${ht_python_env}" LABELS python)
   # xvfb-run -a picks a free display racily: tests that start an X server run one at a time.
