@@ -136,7 +136,9 @@ bool vtkHTStructureTransfer::TransferSurface(vtkPolyData* input, vtkPolyData* ou
     precomputeSeconds = seconds(start);
     ht::ArapResult arap;
     if (ok)
-      ok = ht::arapSolve(pre, direct, rest, arap, vtkHTCoreAdapter::progressOf(this, arapStart, last));
+      // From the direct transfer (docs/decisions.md, section 11): its rotations are the
+      // first local step's, so a similarity between the shapes is kept exactly.
+      ok = ht::arapSolve(pre, direct, direct, arap, vtkHTCoreAdapter::progressOf(this, arapStart, last));
     if (!ok)
     {
       vtkErrorMacro(<< "ARAP refinement: " << ok.message);

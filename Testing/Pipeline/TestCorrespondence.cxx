@@ -262,9 +262,9 @@ TEST(Correspondence, SimilarityCopyOfTheOwnTetMeshIsExactWithMomentsAndIcp)
     EXPECT_EQ(field(moved, "FramesCompared"), 1.0);
     EXPECT_FALSE(messages.warned("disagree")) << vtkHTAlign::MethodName(align);
     EXPECT_LT(direct, 1e-6 * size) << vtkHTAlign::MethodName(align);
-    // ARAP starts from I1 where it is, not from the moved copy, so its 5 iterations are
-    // covariant only up to their convergence (1.3e-6 of the diagonal measured).
-    EXPECT_LT(arap, 1e-5 * size) << vtkHTAlign::MethodName(align);
+    // ARAP starts from the direct transfer, whose rotations are the similarity's: it
+    // keeps the similarity as the direct transfer does.
+    EXPECT_LT(arap, 1e-6 * size) << vtkHTAlign::MethodName(align);
     EXPECT_EQ(field(moved, "OutsideSource"), 0);
   }
   // Without the alignment the check compares the frames as posed: 40 degrees apart.
@@ -401,7 +401,7 @@ TEST(Correspondence, LandmarksOnAQuarterTurnTurnTheStructure)
             << " (ARAP) of the diagonal\n";
   EXPECT_LT(field(moved, "FrameAngle"), 1e-6);
   EXPECT_LT(off, 1e-6 * size);
-  EXPECT_LT(arap, 1e-5 * size);
+  EXPECT_LT(arap, 1e-6 * size);
   // Each shape on its own principal frame, matched to the world axes (--align none): the
   // two frames agree in the world, so the target's layout ignores the quarter turn and
   // the structure is not turned with it.
