@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 
 namespace ht
 {
@@ -92,6 +94,15 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
     });
   };
   const Tets originalTets = mesh.tets;
+  // The optimization keeps a boundary that is one to one onto the cuboid's faces; where the
+  // embedding could not make it so, there is nothing it may start from: the map is
+  // measured as it is and the reason given (not a failure: the caller gets the map and
+  // its figures, bijective false).
+  if (report.boundary.foldedAfter > 0)
+    report.note = std::to_string(report.boundary.foldedAfter) +
+      " boundary triangles stay folded in their cuboid faces after the boundary embedding; "
+      "the map could not be optimized";
+  else
   {
     // One foldover-free optimization of the whole map, boundary sliding (MapOptimization.h).
     const BoundarySurface boundary = extractBoundary(mesh);
@@ -146,9 +157,14 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
     // Where no positions of these vertices untangle a tet, the connectivity changes:
     // topological flips valid in both spaces (TetFlips.h), then the optimization again
     // on the flipped mesh (same vertices, same boundary).
-    for (int round = 0; round < options.flipRounds && report.optimization.nonPositiveAfter > 0 &&
-         !report.optimization.timedOut; ++round)
+    // Rounds go on while each leaves fewer non-positive tets than the one before (at most
+    // flipRounds): a fixed count would be a count tuned to the meshes it was measured on.
+    for (int round = 0, previous = std::numeric_limits<int>::max();
+         round < options.flipRounds && report.optimization.nonPositiveAfter > 0 &&
+         report.optimization.nonPositiveAfter < previous && !report.optimization.timedOut;
+         ++round)
     {
+      previous = report.optimization.nonPositiveAfter;
       FlipReport flips;
       ok = flipToUntangle(mesh, x, masks, flips, options.flips);
       if (!ok)
@@ -160,7 +176,7 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
       report.flipSeconds += flips.seconds;
       if (flips.flips() == 0)
         break;
-      ok = optimizeAgain(untangling, 0.7 + 0.1 * round);
+      ok = optimizeAgain(untangling, 0.7 + 0.1 * (1.0 - std::pow(0.5, round)));
       if (!ok)
         return ok;
     }

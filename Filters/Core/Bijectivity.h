@@ -5,7 +5,7 @@
 //   3. the whole map is optimized by a foldover-free energy, boundary vertices sliding in
 //      their faces (MapOptimization.h): folds and squeeze go together;
 //   4. where tets stay inverted (no positions of these vertices untangle them), the mesh
-//      is flipped there (TetFlips.h) and step 3 runs again, at most flipRounds times;
+//      is flipped there (TetFlips.h) and step 3 runs again, while each round leaves fewer;
 //      where some still stay, a last run optimizes the rest of the map around them
 //      (MapOptimizationOptions::polishTangled).
 // When it succeeds every tet is positively oriented and, the boundary being one to one
@@ -24,9 +24,10 @@ struct BijectivityOptions
   bool followBoundary = true; // move the interior with the boundary's changes (harmonically)
   MapOptimizationOptions optimization;
   // Topological flips valid in both spaces where the optimization leaves tets inverted,
-  // each round followed by the optimization again; 0 keeps the mesh as it is.
+  // each round followed by the optimization again, as long as each round leaves fewer
+  // non-positive tets than the one before, at most flipRounds rounds; 0 keeps the mesh.
   FlipOptions flips;
-  int flipRounds = 2;
+  int flipRounds = 10;
   // Refuse, before anything is optimized, a mesh whose estimated peak memory with the
   // optimized map exceeds the memory available (MemoryEstimate.h).
   bool checkMemory = true;
@@ -52,6 +53,7 @@ struct BijectivityReport
   // many and a lower optimization energy.
   bool kept = false;
   bool bijective = false; // invertedAfter == 0 && flatAfter == 0 && outsideAfter == 0
+  std::string note;       // why the map could not be optimized (empty when it was)
   double seconds = 0;
 };
 

@@ -113,6 +113,8 @@ int vtkHTCuboidMap::RequestData(
   const int outside = ht::countOutsideCuboid(map.parameter, map.scales);
   const bool bijective = map.quality.inverted == 0 && map.quality.flatImage == 0 &&
     map.quality.numericallyFlat == 0 && outside == 0;
+  if (repaired && !repair.note.empty())
+    vtkWarningMacro(<< "Bijectivity repair: " << repair.note << ".");
   if (repaired && repair.optimization.timedOut)
     vtkWarningMacro(<< "The map optimization stopped at its time limit of " << this->OptimizationTimeLimit
                     << " s after " << repair.optimization.iterations
