@@ -1,0 +1,66 @@
+// Untangling and quality optimization of a hex mesh (vtkHTHexMesh: the grid mapped back
+// into the shape), with the foldover-free energy of MapOptimization.h.
+//
+// Energy. E_eps(x) = sum_h sum_e w_he f_eps(J_he) with f_eps = mapEnergyDensity (MIPS +
+// lambda times a volume term, regularized by eps; a barrier at eps = 0). For each hex
+// the elements e are its 8 corner tets (the three edges at a corner, hexCorners) and its
+// principal axes at the centre (the ninth determinant of the hex scaled Jacobian), so
+// that positive elements are exactly a positive scaled Jacobian. J_he = E_he(x)
+// E_he(r)^-1: the element's edges in the mesh against those in the reference r (the
+// regular cell: the grid in the cuboid), r scaled uniformly so that its volume equals the
+// mesh's. w_he: the element's share of the reference volume.
+//
+// Unknowns: every coordinate of every vertex that is not fixed; fixed vertices never move
+// (the hex mesh fixes its points on the shape's surface).
+//
+// Solver: Newton with the elements' Hessians projected onto the positive semidefinite
+// matrices (mapEnergyDensity), a sparse Cholesky factorization per step, and a
+// backtracking Armijo line search. (1) Untangling while an element is non-positive: eps
+// continuation of Garanzha et al. 2021 (with D the least det J: eps_0 gives chi(D, eps_0)
+// = initialChi; after each step sigma = max(1 - E_after / E_before, minimumSigma), mu =
+// (1 - sigma) chi(D, eps), eps = 2 sqrt(mu (mu - D)) when D < mu, else the barrier).
+// (2) With every element positive: eps = 0, no step makes an element non-positive, until
+// the relative energy decrease stays below tolerance for two steps. Both share
+// maxIterations. Should the result have more inverted hexes than the input (an
+// untangling that did not finish), the input is returned.
+#pragma once
+
+#include "HexGrid.h"
+#include "Status.h"
+
+#include <vector>
+
+namespace ht
+{
+struct HexOptimizationOptions
+{
+  double lambda = 1.0;         // weight of the volume term
+  double initialChi = 0.1;     // chi at the worst element for the first eps
+  double minimumSigma = 0.1;   // least relative decrease of chi at the worst element per step
+  int maxIterations = 100;     // Newton steps in all
+  double tolerance = 1e-4;     // relative energy decrease at eps = 0 that ends the run
+  int maxLineSearchHalvings = 30;
+};
+
+struct HexOptimizationReport
+{
+  int hexes = 0;
+  int freeVertices = 0;
+  int iterations = 0;            // Newton steps taken
+  int iterationsToUntangle = -1; // steps until every element was positive (-1: never; 0: it was)
+  HexMeshQuality before, after;  // hexScaledJacobian over the hexes
+  int nonPositiveBefore = 0, nonPositiveAfter = 0; // elements with det J <= 0
+  double energyBefore = 0, energyAfter = 0;        // E_0 (infinite when an element is non-positive)
+  bool restored = false;         // the result was worse than the input, which is returned
+  double seconds = 0;
+};
+
+// hexes: #H by 8 (VTK_HEXAHEDRON order) with reference: #V by 3 (every hex positive in it);
+// fixed: #V, nonzero for vertices that stay; points: #V by 3, in: the mesh (may be
+// tangled), out: the optimized mesh. Fails on mismatched sizes, an index out of range, a
+// hex that is not positive in the reference, a mesh of non-positive total volume, or
+// cancellation (points then unchanged).
+Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::vector<unsigned char>& fixed,
+  Points& points, HexOptimizationReport& report, const HexOptimizationOptions& options = {},
+  const ProgressCallback& progress = {});
+}
