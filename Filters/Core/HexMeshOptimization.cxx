@@ -2,6 +2,7 @@
 
 #include "BlasThreads.h"
 #include "MapOptimization.h"
+#include "Parallel.h"
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
@@ -14,7 +15,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <memory>
 #include <string>
 
 namespace ht
@@ -65,16 +69,32 @@ double secondsSince(std::chrono::steady_clock::time_point start)
 class HexOptimizer
 {
 public:
-  HexOptimizer(const Hexes& hexes, const std::vector<unsigned char>& fixed, const HexOptimizationOptions& options)
-    : hexes_(hexes), options_(options), free_(fixed.size(), -1)
+  // sliding (may be null): vertices that move in their tangent plane (two unknowns).
+  HexOptimizer(const Hexes& hexes, const std::vector<unsigned char>& fixed, const std::vector<unsigned char>* sliding,
+    const HexOptimizationOptions& options)
+    : hexes_(hexes), options_(options), free_(fixed.size(), -1), dims_(fixed.size(), 0), bases_(fixed.size())
   {
     for (size_t v = 0; v < fixed.size(); ++v)
       if (!fixed[v])
       {
         free_[v] = unknowns_;
-        unknowns_ += 3;
+        dims_[v] = sliding && (*sliding)[v] ? 2 : 3;
+        bases_[v].setIdentity();
+        unknowns_ += dims_[v];
       }
   }
+
+  // The tangent plane of sliding vertex v: the plane normal to normal.
+  void setTangentPlane(size_t v, const Eigen::Vector3d& normal)
+  {
+    const Eigen::Vector3d n = normal.normalized();
+    const Eigen::Vector3d t1 = n.unitOrthogonal();
+    bases_[v].col(0) = t1;
+    bases_[v].col(1) = n.cross(t1);
+    bases_[v].col(2).setZero();
+  }
+
+  bool slides(size_t v) const { return dims_[v] == 2; }
 
   int unknowns() const { return unknowns_; }
 
@@ -158,12 +178,12 @@ public:
       for (int a = 0; a < 8; ++a)
         for (int b = 0; b < 8; ++b)
         {
-          const int fa = free_[size_t(hexes_(h, a))], fb = free_[size_t(hexes_(h, b))];
-          if (fa < 0 || fb < 0)
+          const size_t va = size_t(hexes_(h, a)), vb = size_t(hexes_(h, b));
+          if (free_[va] < 0 || free_[vb] < 0)
             continue;
-          for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c)
-              triplets.emplace_back(fa + r, fb + c, 0.0);
+          for (int r = 0; r < dims_[va]; ++r)
+            for (int c = 0; c < dims_[vb]; ++c)
+              triplets.emplace_back(free_[va] + r, free_[vb] + c, 0.0);
         }
     matrix_.resize(unknowns_, unknowns_);
     matrix_.setFromTriplets(triplets.begin(), triplets.end());
@@ -178,7 +198,7 @@ public:
           const int fa = free_[size_t(hexes_(h, a))], fb = free_[size_t(hexes_(h, b))];
           if (fa < 0 || fb < 0)
             continue;
-          for (int c = 0; c < 3; ++c)
+          for (int c = 0; c < dims_[size_t(hexes_(h, b))]; ++c)
           {
             const int column = fb + c;
             const int* first = std::lower_bound(inner + outer[column], inner + outer[column + 1], fa);
@@ -187,51 +207,44 @@ public:
         }
   }
 
-  // Gradient and projected Hessian of E_eps on the free coordinates.
+  // Gradient and projected Hessian of E_eps on the free coordinates. Each hex's 24 by 24
+  // block in parallel, scattered in hex order (the same sums on any thread count).
   void assemble(const Points& x, double eps, Eigen::VectorXd& gradient)
   {
+    const Eigen::Index H = hexes_.rows();
+    hexGradients_.resize(size_t(H));
+    hexHessians_.resize(size_t(H));
+    parallelFor(H, 256, [&](int64_t begin, int64_t end) {
+      for (int64_t h = begin; h < end; ++h)
+        assembleHex(x, eps, h);
+    });
     gradient.setZero(unknowns_);
     double* values = matrix_.valuePtr();
     std::fill(values, values + matrix_.nonZeros(), 0.0);
-    Eigen::Matrix3d dF;
-    Eigen::Matrix<double, 9, 9> He;
-    Eigen::Matrix<double, 9, 24> B;
-    for (Eigen::Index h = 0; h < hexes_.rows(); ++h)
+    for (Eigen::Index h = 0; h < H; ++h)
     {
-      const Eigen::Matrix<double, 3, 8> X = corners(x, h);
-      Vector24 g = Vector24::Zero();
-      Matrix24 K = Matrix24::Zero();
-      for (int e = 0; e < elementsPerHex; ++e)
-      {
-        const size_t i = size_t(h * elementsPerHex + e);
-        const Eigen::Matrix<double, 8, 3>& M = maps_[i];
-        const Eigen::Matrix3d J = X * M;
-        if (!std::isfinite(mapEnergyDensity(J, eps, options_.lambda, &dF, &He)))
-          continue;
-        // vec(J) = B vec(X): J(r, c) = sum_v X(r, v) M(v, c).
-        B.setZero();
-        for (int c = 0; c < 3; ++c)
-          for (int v = 0; v < 8; ++v)
-            for (int r = 0; r < 3; ++r)
-              B(3 * c + r, 3 * v + r) = M(v, c);
-        g += weights_[i] * B.transpose() * Eigen::Map<const Eigen::Matrix<double, 9, 1>>(dF.data());
-        K += weights_[i] * B.transpose() * He * B;
-      }
+      const Vector24& g = hexGradients_[size_t(h)];
+      const Matrix24& K = hexHessians_[size_t(h)];
       for (int a = 0; a < 8; ++a)
       {
-        const int fa = free_[size_t(hexes_(h, a))];
-        if (fa < 0)
+        const size_t va = size_t(hexes_(h, a));
+        if (free_[va] < 0)
           continue;
-        gradient.segment<3>(fa) += g.segment<3>(3 * a);
+        const Eigen::Matrix3d& Qa = bases_[va];
+        const Eigen::Vector3d ga = Qa.transpose() * g.segment<3>(3 * a);
+        for (int r = 0; r < dims_[va]; ++r)
+          gradient[free_[va] + r] += ga[r];
         for (int b = 0; b < 8; ++b)
         {
-          if (free_[size_t(hexes_(h, b))] < 0)
+          const size_t vb = size_t(hexes_(h, b));
+          if (free_[vb] < 0)
             continue;
-          for (int c = 0; c < 3; ++c)
+          const Eigen::Matrix3d block = Qa.transpose() * K.block<3, 3>(3 * a, 3 * b) * bases_[vb];
+          for (int c = 0; c < dims_[vb]; ++c)
           {
             double* slot = values + slots_[size_t(((h * 8 + a) * 8 + b) * 3 + c)];
-            for (int r = 0; r < 3; ++r)
-              slot[r] += K(3 * a + r, 3 * b + c);
+            for (int r = 0; r < dims_[va]; ++r)
+              slot[r] += block(r, c);
           }
         }
       }
@@ -245,11 +258,44 @@ public:
     out = x;
     for (size_t v = 0; v < free_.size(); ++v)
       if (free_[v] >= 0)
-        for (int d = 0; d < 3; ++d)
-          out(Eigen::Index(v), d) += alpha * direction[free_[v] + d];
+      {
+        Eigen::Vector3d d = Eigen::Vector3d::Zero();
+        for (int k = 0; k < dims_[v]; ++k)
+          d += direction[free_[v] + k] * bases_[v].col(k);
+        out.row(Eigen::Index(v)) += alpha * d.transpose();
+      }
   }
 
 private:
+  // Hex h's gradient and projected Hessian on its 24 coordinates.
+  void assembleHex(const Points& x, double eps, int64_t h)
+  {
+    Eigen::Matrix3d dF;
+    Eigen::Matrix<double, 9, 9> He;
+    Eigen::Matrix<double, 9, 24> B;
+    const Eigen::Matrix<double, 3, 8> X = corners(x, h);
+    Vector24& g = hexGradients_[size_t(h)];
+    Matrix24& K = hexHessians_[size_t(h)];
+    g.setZero();
+    K.setZero();
+    for (int e = 0; e < elementsPerHex; ++e)
+    {
+      const size_t i = size_t(h * elementsPerHex + e);
+      const Eigen::Matrix<double, 8, 3>& M = maps_[i];
+      const Eigen::Matrix3d J = X * M;
+      if (!std::isfinite(mapEnergyDensity(J, eps, options_.lambda, &dF, &He)))
+        continue;
+      // vec(J) = B vec(X): J(r, c) = sum_v X(r, v) M(v, c).
+      B.setZero();
+      for (int c = 0; c < 3; ++c)
+        for (int v = 0; v < 8; ++v)
+          for (int r = 0; r < 3; ++r)
+            B(3 * c + r, 3 * v + r) = M(v, c);
+      g.noalias() += weights_[i] * B.transpose() * Eigen::Map<const Eigen::Matrix<double, 9, 1>>(dF.data());
+      K.noalias() += weights_[i] * (B.transpose() * He) * B;
+    }
+  }
+
   Eigen::Matrix<double, 3, 8> corners(const Points& x, Eigen::Index h) const
   {
     Eigen::Matrix<double, 3, 8> X;
@@ -261,17 +307,21 @@ private:
   const Hexes& hexes_;
   const HexOptimizationOptions& options_;
   std::vector<int> free_; // first unknown of each free vertex, -1 for fixed ones
+  std::vector<int> dims_; // its unknowns: 3 (free), 2 (sliding), 0 (fixed)
+  std::vector<Eigen::Matrix3d> bases_; // columns: the directions of its unknowns
   int unknowns_ = 0;
   std::vector<Eigen::Matrix<double, 8, 3>> maps_;
   std::vector<double> weights_;
   SparseMatrix matrix_;
   std::vector<int> slots_;
+  std::vector<Vector24, Eigen::aligned_allocator<Vector24>> hexGradients_;
+  std::vector<Matrix24, Eigen::aligned_allocator<Matrix24>> hexHessians_;
 };
 }
 
 Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::vector<unsigned char>& fixed,
   Points& points, HexOptimizationReport& report, const HexOptimizationOptions& options,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress, const HexSurface* surface)
 {
   const auto start = std::chrono::steady_clock::now();
   report = HexOptimizationReport();
@@ -282,6 +332,8 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
     return Status::failure("hex mesh optimization: a hex's vertex index is out of range");
   if (!points.allFinite() || !reference.allFinite())
     return Status::failure("hex mesh optimization: a point is not finite");
+  if (surface && (Eigen::Index(surface->sliding.size()) != V || !surface->project))
+    return Status::failure("hex mesh optimization: the sliding flags differ in size or there is no projection");
   report.hexes = int(hexes.rows());
   report.before = report.after = hexMeshQuality(points, hexes);
   for (unsigned char f : fixed)
@@ -289,55 +341,89 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
   if (hexes.rows() == 0)
     return Status::success();
 
-  HexOptimizer optimizer(hexes, fixed, options);
+  std::vector<unsigned char> held = fixed;
+  bool sliding = false;
+  if (surface)
+    for (Eigen::Index v = 0; v < V; ++v)
+      sliding = sliding || (surface->sliding[size_t(v)] && !fixed[size_t(v)]);
+  std::unique_ptr<HexOptimizer> optimizer;
+#ifdef HT_HAVE_CHOLMOD
+  using Solver = Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>;
+#else
+  using Solver = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>;
+#endif
+  std::unique_ptr<Solver> solver;
+  // The sliding vertices' tangent planes at x (projecting them onto the surface).
+  const auto project = [&](Points& x) {
+    for (Eigen::Index v = 0; v < V; ++v)
+      if (optimizer->slides(size_t(v)))
+      {
+        Eigen::Vector3d p = x.row(v).transpose(), normal;
+        surface->project(p, normal);
+        x.row(v) = p.transpose();
+        optimizer->setTangentPlane(size_t(v), normal);
+      }
+  };
   std::string why;
-  if (!optimizer.setReference(reference, points, why))
+  const auto setUp = [&](Points& x) {
+    optimizer = std::make_unique<HexOptimizer>(hexes, held, sliding ? &surface->sliding : nullptr, options);
+    if (!optimizer->setReference(reference, x, why))
+      return false;
+    if (sliding)
+      project(x);
+    optimizer->buildPattern();
+    solver = std::make_unique<Solver>();
+    solver->analyzePattern(optimizer->matrix());
+    return true;
+  };
+  Points x = points, trial, previous;
+  if (!setUp(x))
     return Status::failure("hex mesh optimization: " + why);
   double minDet = 0;
-  report.energyBefore = optimizer.energy(points, 0.0, &minDet, &report.nonPositiveBefore);
+  report.energyBefore = optimizer->energy(points, 0.0, &minDet, &report.nonPositiveBefore);
   report.energyAfter = report.energyBefore;
   report.nonPositiveAfter = report.nonPositiveBefore;
-  if (optimizer.unknowns() == 0)
+  if (optimizer->unknowns() == 0)
     return Status::success();
-
-  optimizer.buildPattern();
-#ifdef HT_HAVE_CHOLMOD
-  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> solver;
-#else
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> solver;
-#endif
-  solver.analyzePattern(optimizer.matrix());
+  optimizer->energy(x, 0.0, &minDet, nullptr);
   const ScopedBlasThreads singleThreaded(1);
 
-  Points x = points, trial;
   Eigen::VectorXd gradient, direction;
+  const bool trace = std::getenv("HT_OPTIMIZE_TRACE") != nullptr;
+  double assemblySeconds = 0, factorSeconds = 0, lineSearchSeconds = 0;
   bool untangled = report.nonPositiveBefore == 0;
   if (untangled)
     report.iterationsToUntangle = 0;
   double eps = untangled ? 0.0 : 2 * std::sqrt(options.initialChi * (options.initialChi - minDet));
   int smallDecreases = 0;
+  double leastSigma = options.minimumSigma;
   for (int iteration = 0; iteration < options.maxIterations; ++iteration)
   {
     if (!reportProgress(progress, double(iteration) / options.maxIterations, "optimize the hex mesh"))
       return Status::failure("cancelled");
-    const double before = optimizer.energy(x, eps);
-    optimizer.assemble(x, eps, gradient);
+    auto clock = std::chrono::steady_clock::now();
+    const double before = optimizer->energy(x, eps);
+    optimizer->assemble(x, eps, gradient);
+    assemblySeconds += secondsSince(clock);
+    clock = std::chrono::steady_clock::now();
     // A small shift keeps the factorization definite where the projected Hessian is only
     // semidefinite; it grows when the factorization still fails.
-    double shift = 1e-10 * std::max(1.0, optimizer.matrix().diagonal().cwiseAbs().maxCoeff());
+    double shift = 1e-10 * std::max(1.0, optimizer->matrix().diagonal().cwiseAbs().maxCoeff());
     SparseMatrix shifted;
     bool factored = false;
     for (int attempt = 0; attempt < 6 && !factored; ++attempt, shift *= 100)
     {
-      shifted = optimizer.matrix();
+      shifted = optimizer->matrix();
       for (int i = 0; i < shifted.rows(); ++i)
         shifted.coeffRef(i, i) += shift;
-      solver.factorize(shifted);
-      factored = solver.info() == Eigen::Success;
+      solver->factorize(shifted);
+      factored = solver->info() == Eigen::Success;
     }
     if (!factored)
       break;
-    direction = solver.solve(-gradient);
+    direction = solver->solve(-gradient);
+    factorSeconds += secondsSince(clock);
+    clock = std::chrono::steady_clock::now();
     const double slope = gradient.dot(direction);
     if (!(slope < 0))
       break;
@@ -345,20 +431,44 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
     bool accepted = false;
     for (int halving = 0; halving <= options.maxLineSearchHalvings; ++halving, alpha *= 0.5)
     {
-      optimizer.step(x, direction, alpha, trial);
-      after = optimizer.energy(trial, eps);
+      optimizer->step(x, direction, alpha, trial);
+      after = optimizer->energy(trial, eps);
       if (after <= before + 1e-4 * alpha * slope)
       {
         accepted = true;
         break;
       }
     }
+    lineSearchSeconds += secondsSince(clock);
     if (!accepted)
       break;
+    previous = x;
     x.swap(trial);
+    if (sliding)
+    {
+      // Back onto the surface. Should that break the barrier or undo the step's decrease,
+      // the step is undone and the surface points stay from here on.
+      project(x);
+      const double projected = optimizer->energy(x, eps);
+      if (!std::isfinite(projected) || (untangled && projected > before))
+      {
+        x = previous;
+        for (Eigen::Index v = 0; v < V; ++v)
+          held[size_t(v)] = held[size_t(v)] || surface->sliding[size_t(v)];
+        sliding = false;
+        report.surfaceFrozen = true;
+        if (!setUp(x))
+          return Status::failure("hex mesh optimization: " + why);
+        continue;
+      }
+      after = projected;
+    }
     report.iterations = iteration + 1;
     int nonPositive = 0;
-    optimizer.energy(x, 0.0, &minDet, &nonPositive);
+    optimizer->energy(x, 0.0, &minDet, &nonPositive);
+    if (trace)
+      std::fprintf(stderr, "hex step %d: eps %.3g energy %.6g -> %.6g step %.3g non-positive %d min det %.3g\n",
+        iteration + 1, eps, before, after, alpha, nonPositive, minDet);
     if (!untangled)
     {
       if (nonPositive == 0)
@@ -368,7 +478,8 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
         eps = 0;
         continue;
       }
-      const double sigma = std::max(1 - after / before, options.minimumSigma);
+      const double sigma = std::max(1 - after / before, leastSigma);
+      leastSigma = alpha == 1 ? std::min(2 * leastSigma, 0.3) : options.minimumSigma;
       const double mu = (1 - sigma) * chi(minDet, eps);
       eps = minDet < mu ? 2 * std::sqrt(mu * (mu - minDet)) : 0.0;
       continue;
@@ -378,6 +489,9 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
       break;
   }
 
+  if (trace)
+    std::fprintf(stderr, "hex optimization: %d steps, assembly %.2f s, factorization and solve %.2f s, line search %.2f s\n",
+      report.iterations, assemblySeconds, factorSeconds, lineSearchSeconds);
   const HexMeshQuality quality = hexMeshQuality(x, hexes);
   if (quality.inverted > report.before.inverted ||
     (quality.inverted == report.before.inverted && quality.minimum < report.before.minimum))
@@ -388,7 +502,7 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
   }
   points = x;
   report.after = quality;
-  report.energyAfter = optimizer.energy(points, 0.0, nullptr, &report.nonPositiveAfter);
+  report.energyAfter = optimizer->energy(points, 0.0, nullptr, &report.nonPositiveAfter);
   report.seconds = secondsSince(start);
   return Status::success();
 }

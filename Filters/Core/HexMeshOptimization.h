@@ -10,15 +10,18 @@
 // regular cell: the grid in the cuboid), r scaled uniformly so that its volume equals the
 // mesh's. w_he: the element's share of the reference volume.
 //
-// Unknowns: every coordinate of every vertex that is not fixed; fixed vertices never move
-// (the hex mesh fixes its points on the shape's surface).
+// Unknowns: every coordinate of every vertex that is neither fixed nor sliding; fixed
+// vertices never move; sliding ones (HexSurface) move in their tangent plane and are put
+// back onto the surface after each step (a projection that makes an element non-positive,
+// or undoes the step's decrease at eps = 0, undoes the step and fixes the surface).
 //
 // Solver: Newton with the elements' Hessians projected onto the positive semidefinite
 // matrices (mapEnergyDensity), a sparse Cholesky factorization per step, and a
 // backtracking Armijo line search. (1) Untangling while an element is non-positive: eps
 // continuation of Garanzha et al. 2021 (with D the least det J: eps_0 gives chi(D, eps_0)
-// = initialChi; after each step sigma = max(1 - E_after / E_before, minimumSigma), mu =
-// (1 - sigma) chi(D, eps), eps = 2 sqrt(mu (mu - D)) when D < mu, else the barrier).
+// = initialChi; after each step sigma = max(1 - E_after / E_before, s), mu =
+// (1 - sigma) chi(D, eps), eps = 2 sqrt(mu (mu - D)) when D < mu, else the barrier; s starts
+// at minimumSigma, doubles after each full step up to 0.3, falls back after a shortened one).
 // (2) With every element positive: eps = 0, no step makes an element non-positive, until
 // the relative energy decrease stays below tolerance for two steps. Both share
 // maxIterations. Should the result have more inverted hexes than the input (an
@@ -28,6 +31,7 @@
 #include "HexGrid.h"
 #include "Status.h"
 
+#include <functional>
 #include <vector>
 
 namespace ht
@@ -36,9 +40,11 @@ struct HexOptimizationOptions
 {
   double lambda = 1.0;         // weight of the volume term
   double initialChi = 0.1;     // chi at the worst element for the first eps
-  double minimumSigma = 0.1;   // least relative decrease of chi at the worst element per step
+  // Least relative decrease of chi at the worst element per step: it doubles after each
+  // full Newton step (up to 0.3) and falls back after a shortened one.
+  double minimumSigma = 0.1;
   int maxIterations = 100;     // Newton steps in all
-  double tolerance = 1e-4;     // relative energy decrease at eps = 0 that ends the run
+  double tolerance = 1e-3;     // relative energy decrease at eps = 0 that ends the run
   int maxLineSearchHalvings = 30;
 };
 
@@ -52,7 +58,17 @@ struct HexOptimizationReport
   int nonPositiveBefore = 0, nonPositiveAfter = 0; // elements with det J <= 0
   double energyBefore = 0, energyAfter = 0;        // E_0 (infinite when an element is non-positive)
   bool restored = false;         // the result was worse than the input, which is returned
+  bool surfaceFrozen = false;    // a projection onto the surface failed: the surface was fixed from there on
   double seconds = 0;
+};
+
+// Surface points that slide: each Newton step moves them in their tangent plane, then
+// project puts each back onto the surface (x in: the moved point, out: the closest point
+// of the surface; normal out: the surface's normal there, any length and sign).
+struct HexSurface
+{
+  std::vector<unsigned char> sliding; // #V: nonzero for a vertex that slides (unless fixed)
+  std::function<void(Eigen::Vector3d& x, Eigen::Vector3d& normal)> project;
 };
 
 // hexes: #H by 8 (VTK_HEXAHEDRON order) with reference: #V by 3 (every hex positive in it);
@@ -62,5 +78,5 @@ struct HexOptimizationReport
 // cancellation (points then unchanged).
 Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::vector<unsigned char>& fixed,
   Points& points, HexOptimizationReport& report, const HexOptimizationOptions& options = {},
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {}, const HexSurface* surface = nullptr);
 }

@@ -12,7 +12,7 @@
 #include "vtkHTFieldTransfer.h"
 #include "vtkHTHexMesh.h"
 #include "vtkHTMorph.h"
-#include "vtkStructuredGrid.h"
+#include "vtkCellType.h"
 #include "vtkCellData.h"
 #include "vtkInformation.h"
 #include "vtkMath.h"
@@ -394,18 +394,18 @@ TEST(Transfer, RealMeshStructureLandsInsideTheTarget)
   EXPECT_LE(after, before);
 }
 
-TEST(HexMesh, CubeGivesTheRegularGrid)
+TEST(HexMesh, CubeWithoutPaddingGivesTheRegularGrid)
 {
   vtkSmartPointer<vtkUnstructuredGrid> cube = parameterized(readSurface("cube.vtp"));
   vtkNew<vtkHTHexMesh> hex;
   hex->SetInputData(cube);
   hex->SetDimensions(5, 4, 3);
+  hex->PaddingOff();
   hex->Update();
-  vtkStructuredGrid* grid = hex->GetOutput();
+  vtkUnstructuredGrid* grid = hex->GetOutput();
   ASSERT_EQ(grid->GetNumberOfPoints(), 60);
   ASSERT_EQ(grid->GetNumberOfCells(), 24);
-  int dims[3];
-  grid->GetDimensions(dims);
+  EXPECT_EQ(grid->GetCellType(0), VTK_HEXAHEDRON);
   double worst = 0;
   for (int k = 0; k < 3; ++k)
     for (int j = 0; j < 4; ++j)
@@ -416,9 +416,41 @@ TEST(HexMesh, CubeGivesTheRegularGrid)
         const double expected[3] = { -1 + 2.0 * i / 4, -1 + 2.0 * j / 3, -1 + 2.0 * k / 2 };
         worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(x, expected)));
       }
-  EXPECT_LT(worst, 1e-8); // u, v, w are linear on a cube: the grid is exact
+  EXPECT_LT(worst, 1e-8); // u, v, w are linear on a cube: the grid is exact, the optimum
   EXPECT_NEAR(field(grid, "MinScaledJacobian"), 1.0, 1e-8);
   EXPECT_EQ(field(grid, "InvertedHexahedra"), 0);
+}
+
+TEST(HexMesh, PaddedCubeIsTheLinearImageOfThePaddedGrid)
+{
+  vtkSmartPointer<vtkUnstructuredGrid> cube = parameterized(readSurface("cube.vtp"));
+  vtkNew<vtkHTHexMesh> hex;
+  hex->SetInputData(cube);
+  hex->SetDimensions(4, 4, 4);
+  hex->Update();
+  vtkUnstructuredGrid* grid = hex->GetOutput();
+  const int n = 4, boundary = n * n * n - (n - 2) * (n - 2) * (n - 2);
+  ASSERT_EQ(grid->GetNumberOfPoints(), n * n * n + boundary);
+  ASSERT_EQ(grid->GetNumberOfCells(), (n - 1) * (n - 1) * (n - 1) + 6 * (n - 1) * (n - 1));
+  vtkDataArray* uvw = grid->GetPointData()->GetArray("UVW");
+  vtkDataArray* onSurface = grid->GetPointData()->GetArray("OnSurface");
+  ASSERT_NE(uvw, nullptr);
+  ASSERT_NE(onSurface, nullptr);
+  double worst = 0;
+  int surface = 0;
+  for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
+  {
+    double x[3], t[3];
+    grid->GetPoint(p, x);
+    uvw->GetTuple(p, t);
+    const double expected[3] = { -1 + 2 * t[0], -1 + 2 * t[1], -1 + 2 * t[2] };
+    worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(x, expected)));
+    surface += onSurface->GetTuple1(p) != 0;
+  }
+  EXPECT_EQ(surface, boundary);
+  EXPECT_LT(worst, 1e-6); // the map is linear and the padded grid is the energy's minimum
+  EXPECT_EQ(field(grid, "InvertedHexahedra"), 0);
+  EXPECT_GT(field(grid, "MinScaledJacobian"), 0.5);
 }
 
 TEST(HexMesh, SphereGivesValidHexahedra)
@@ -429,9 +461,33 @@ TEST(HexMesh, SphereGivesValidHexahedra)
   hex->SetDimensions(6, 6, 6);
   hex->Update();
   const double minimum = field(hex->GetOutput(), "MinScaledJacobian");
-  std::cout << "sphere hex mesh 6^3: min scaled Jacobian " << minimum << "\n";
+  std::cout << "sphere hex mesh 6^3 padded: min scaled Jacobian " << field(hex->GetOutput(), "MinScaledJacobianBefore")
+            << " before the optimization, " << minimum << " after\n";
   EXPECT_EQ(field(hex->GetOutput(), "InvertedHexahedra"), 0);
   EXPECT_GT(minimum, 0.0);
+}
+
+TEST(HexMesh, BunnyHasNoInvertedHexahedraAt17)
+{
+  const std::string path = std::string(HT_SHARED_DATA_DIR) + "/bunny.obj";
+  std::string error;
+  vtkSmartPointer<vtkDataObject> data = readMesh(path, error);
+  if (!data)
+    GTEST_SKIP() << "no " << path << " (../shared/data absent): " << error;
+  vtkSmartPointer<vtkUnstructuredGrid> bunny = parameterized(asSurface(data), bunnyHexVertices);
+  ASSERT_NE(bunny, nullptr);
+  vtkNew<vtkHTHexMesh> hex;
+  hex->SetInputData(bunny);
+  hex->SetDimensions(17, 17, 17);
+  hex->Update();
+  vtkUnstructuredGrid* grid = hex->GetOutput();
+  std::cout << "bunny hex mesh 17^3 padded: " << grid->GetNumberOfCells() << " hexes, inverted "
+            << field(grid, "InvertedHexahedraBefore") << " before the optimization, "
+            << field(grid, "InvertedHexahedra") << " after; min scaled Jacobian "
+            << field(grid, "MinScaledJacobianBefore") << " -> " << field(grid, "MinScaledJacobian") << "\n";
+  EXPECT_EQ(grid->GetNumberOfCells(), 16 * 16 * 16 + 6 * 16 * 16);
+  EXPECT_EQ(field(grid, "InvertedHexahedra"), 0);
+  EXPECT_GT(field(grid, "MinScaledJacobian"), 0.0);
 }
 
 TEST(FieldTransfer, LinearFieldFollowsAStretch)
