@@ -391,6 +391,7 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
   Eigen::VectorXd gradient, direction;
   const bool trace = std::getenv("HT_OPTIMIZE_TRACE") != nullptr;
   double assemblySeconds = 0, factorSeconds = 0, lineSearchSeconds = 0;
+  int factorizations = 0;
   bool untangled = report.nonPositiveBefore == 0;
   if (untangled)
     report.iterationsToUntangle = 0;
@@ -418,6 +419,7 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
         shifted.coeffRef(i, i) += shift;
       solver->factorize(shifted);
       factored = solver->info() == Eigen::Success;
+      ++factorizations;
     }
     if (!factored)
       break;
@@ -490,8 +492,8 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
   }
 
   if (trace)
-    std::fprintf(stderr, "hex optimization: %d steps, assembly %.2f s, factorization and solve %.2f s, line search %.2f s\n",
-      report.iterations, assemblySeconds, factorSeconds, lineSearchSeconds);
+    std::fprintf(stderr, "hex optimization: %d steps, assembly %.2f s, %d factorizations and solves %.2f s, line search %.2f s\n",
+      report.iterations, assemblySeconds, factorizations, factorSeconds, lineSearchSeconds);
   const HexMeshQuality quality = hexMeshQuality(x, hexes);
   if (quality.inverted > report.before.inverted ||
     (quality.inverted == report.before.inverted && quality.minimum < report.before.minimum))

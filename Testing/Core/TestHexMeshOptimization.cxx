@@ -141,7 +141,7 @@ TEST(HexMeshOptimization, PerturbedCubeGridReturnsToTheRegularGrid)
   EXPECT_LT(report.energyAfter, report.energyBefore);
 }
 
-TEST(HexMeshOptimization, BallThroughARadialMapIsUntangled)
+TEST(HexMeshOptimization, BallThroughARadialMapImproves)
 {
   // The padded grid of [-1, 1]^3 through x -> x |x|_inf / |x|_2: its surface on the unit
   // sphere, its layer's hexes at the cube's corners and edges squeezed and bent.
@@ -164,6 +164,51 @@ TEST(HexMeshOptimization, BallThroughARadialMapIsUntangled)
   for (Eigen::Index v = 0; v < x.rows(); ++v)
     if (grid.onSurface[size_t(v)])
       EXPECT_NEAR(x.row(v).norm(), 1.0, 1e-12);
+}
+
+TEST(HexMeshOptimization, BallSurfacePointsSlideOnTheSphere)
+{
+  // The padded grid through the radial map, its surface points sliding on the sphere (the
+  // projection x / |x|): they stay on it, and with the freedom the energy ends lower than
+  // with them fixed.
+  const ht::HexGrid grid = ht::hexGrid({ 8, 8, 8 }, true);
+  ht::Points x(grid.parameter.rows(), 3);
+  for (Eigen::Index v = 0; v < x.rows(); ++v)
+  {
+    const Eigen::RowVector3d c = 2 * grid.parameter.row(v).array() - 1;
+    x.row(v) = c.norm() > 0 ? Eigen::RowVector3d(c * c.cwiseAbs().maxCoeff() / c.norm()) : c;
+  }
+  ht::Points fixedResult = x;
+  ht::HexOptimizationReport fixedReport, slidingReport;
+  ASSERT_TRUE(ht::optimizeHexMesh(grid.hexes, grid.parameter, grid.onSurface, fixedResult, fixedReport).ok);
+  ht::HexSurface sphere;
+  sphere.sliding = grid.onSurface;
+  int projections = 0;
+  sphere.project = [&projections](Eigen::Vector3d& p, Eigen::Vector3d& normal) {
+    p.normalize();
+    normal = p;
+    ++projections;
+  };
+  const std::vector<unsigned char> none(grid.onSurface.size(), 0);
+  ht::Points sliding = x;
+  ASSERT_TRUE(
+    ht::optimizeHexMesh(grid.hexes, grid.parameter, none, sliding, slidingReport, {}, {}, &sphere).ok);
+  std::cout << "ball 8^3 padded: min scaled Jacobian " << slidingReport.before.minimum << ", surface fixed "
+            << fixedReport.after.minimum << ", sliding " << slidingReport.after.minimum << "; energy " << fixedReport.energyAfter << " fixed, "
+            << slidingReport.energyAfter << " sliding\n";
+  EXPECT_GT(projections, 0);
+  EXPECT_FALSE(slidingReport.surfaceFrozen);
+  EXPECT_EQ(slidingReport.after.inverted, 0);
+  EXPECT_GT(slidingReport.after.minimum, 0.3);
+  EXPECT_LT(slidingReport.energyAfter, fixedReport.energyAfter);
+  double moved = 0;
+  for (Eigen::Index v = 0; v < x.rows(); ++v)
+    if (grid.onSurface[size_t(v)])
+    {
+      EXPECT_NEAR(sliding.row(v).norm(), 1.0, 1e-12);
+      moved = std::max(moved, (sliding.row(v) - x.row(v)).norm());
+    }
+  EXPECT_GT(moved, 1e-3); // they did slide
 }
 
 TEST(HexMeshOptimization, TangledSmallGridIsUntangled)

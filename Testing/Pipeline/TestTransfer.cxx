@@ -474,7 +474,7 @@ TEST(HexMesh, BunnyHasNoInvertedHexahedraAt17)
   vtkSmartPointer<vtkDataObject> data = readMesh(path, error);
   if (!data)
     GTEST_SKIP() << "no " << path << " (../shared/data absent): " << error;
-  vtkSmartPointer<vtkUnstructuredGrid> bunny = parameterized(asSurface(data), bunnyHexVertices);
+  vtkSmartPointer<vtkUnstructuredGrid> bunny = parameterized(asSurface(data), 0);
   ASSERT_NE(bunny, nullptr);
   vtkNew<vtkHTHexMesh> hex;
   hex->SetInputData(bunny);
