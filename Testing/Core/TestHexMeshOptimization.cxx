@@ -42,6 +42,19 @@ int hexesWithSurfaceFaces(const ht::HexGrid& grid, int faces)
   return count;
 }
 
+// The grid of [-1, 1]^3 through x -> x |x|_inf / |x|_2: the cube's surface onto the unit
+// sphere.
+ht::Points radialBall(const ht::HexGrid& grid)
+{
+  ht::Points x(grid.parameter.rows(), 3);
+  for (Eigen::Index v = 0; v < x.rows(); ++v)
+  {
+    const Eigen::RowVector3d c = 2 * grid.parameter.row(v).array() - 1;
+    x.row(v) = c.norm() > 0 ? Eigen::RowVector3d(c * c.cwiseAbs().maxCoeff() / c.norm()) : c;
+  }
+  return x;
+}
+
 double maxFixedMotion(const ht::Points& before, const ht::Points& after, const std::vector<unsigned char>& fixed)
 {
   double motion = 0;
@@ -143,15 +156,10 @@ TEST(HexMeshOptimization, PerturbedCubeGridReturnsToTheRegularGrid)
 
 TEST(HexMeshOptimization, BallThroughARadialMapImproves)
 {
-  // The padded grid of [-1, 1]^3 through x -> x |x|_inf / |x|_2: its surface on the unit
-  // sphere, its layer's hexes at the cube's corners and edges squeezed and bent.
+  // The padded grid through the radial map: its layer's hexes at the cube's corners and
+  // edges squeezed and bent.
   const ht::HexGrid grid = ht::hexGrid({ 8, 8, 8 }, true);
-  ht::Points x(grid.parameter.rows(), 3);
-  for (Eigen::Index v = 0; v < x.rows(); ++v)
-  {
-    const Eigen::RowVector3d c = 2 * grid.parameter.row(v).array() - 1;
-    x.row(v) = c.norm() > 0 ? Eigen::RowVector3d(c * c.cwiseAbs().maxCoeff() / c.norm()) : c;
-  }
+  ht::Points x = radialBall(grid);
   const ht::Points start = x;
   ht::HexOptimizationReport report;
   ASSERT_TRUE(ht::optimizeHexMesh(grid.hexes, grid.parameter, grid.onSurface, x, report).ok);
@@ -172,12 +180,7 @@ TEST(HexMeshOptimization, BallSurfacePointsSlideOnTheSphere)
   // projection x / |x|): they stay on it, and with the freedom the energy ends lower than
   // with them fixed.
   const ht::HexGrid grid = ht::hexGrid({ 8, 8, 8 }, true);
-  ht::Points x(grid.parameter.rows(), 3);
-  for (Eigen::Index v = 0; v < x.rows(); ++v)
-  {
-    const Eigen::RowVector3d c = 2 * grid.parameter.row(v).array() - 1;
-    x.row(v) = c.norm() > 0 ? Eigen::RowVector3d(c * c.cwiseAbs().maxCoeff() / c.norm()) : c;
-  }
+  ht::Points x = radialBall(grid);
   ht::Points fixedResult = x;
   ht::HexOptimizationReport fixedReport, slidingReport;
   ASSERT_TRUE(ht::optimizeHexMesh(grid.hexes, grid.parameter, grid.onSurface, fixedResult, fixedReport).ok);
