@@ -449,10 +449,26 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
     if (sliding)
     {
       // Back onto the surface. Should that break the barrier or undo the step's decrease,
-      // the step is undone and the surface points stay from here on.
-      project(x);
-      const double projected = optimizer->energy(x, eps);
-      if (!std::isfinite(projected) || (untangled && projected > before))
+      // shorter steps are tried; when none holds, the step is undone and the surface
+      // points stay from here on.
+      bool projectedWell = false;
+      for (int halving = 0; halving < 6; ++halving)
+      {
+        if (halving > 0)
+        {
+          alpha *= 0.5;
+          optimizer->step(previous, direction, alpha, x);
+        }
+        project(x);
+        const double projected = optimizer->energy(x, eps);
+        projectedWell = std::isfinite(projected) && projected <= before;
+        if (projectedWell)
+        {
+          after = projected;
+          break;
+        }
+      }
+      if (!projectedWell)
       {
         x = previous;
         for (Eigen::Index v = 0; v < V; ++v)
@@ -463,7 +479,6 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
           return Status::failure("hex mesh optimization: " + why);
         continue;
       }
-      after = projected;
     }
     report.iterations = iteration + 1;
     int nonPositive = 0;

@@ -12,8 +12,9 @@
 //
 // Unknowns: every coordinate of every vertex that is neither fixed nor sliding; fixed
 // vertices never move; sliding ones (HexSurface) move in their tangent plane and are put
-// back onto the surface after each step (a projection that makes an element non-positive,
-// or undoes the step's decrease at eps = 0, undoes the step and fixes the surface).
+// back onto the surface after each step (when the projected step increases the energy or
+// makes it infinite, up to five halvings of the step are tried, then the step is undone
+// and the surface fixed from there on).
 //
 // Solver: Newton with the elements' Hessians projected onto the positive semidefinite
 // matrices (mapEnergyDensity), a sparse Cholesky factorization per step, and a
