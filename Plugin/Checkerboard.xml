@@ -10,7 +10,10 @@
         odd ones; colour a slice by it with the preset "HT Checkerboard" (a step at 0,
         shipped with the plugin in HTColorMaps.json, range -1 to 1) for crisp borders.
         Cell array CheckerboardCell: the parity (0 or 1) of the box holding each cell's
-        centroid. Changing Cells does not recompute the map.
+        centroid. With Cut At Borders (default) the cells are first cut along the boxes'
+        borders (the iso-surfaces of u, v and w), so every cell lies in one box and the
+        squares are crisp on any slice or surface, coloured by either array. Changing Cells
+        does not recompute the map.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
@@ -25,6 +28,10 @@
       <IntVectorProperty name="EqualCubes" command="SetEqualCubes" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Cubes of equal edge in the cuboid (needs the Scales field of HT Cuboid Map); off: Cells boxes along each parameter whatever the cuboid's proportions.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CutAtBorders" command="SetCutAtBorders" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Cut the cells along the boxes' borders (the iso-surfaces of u, v, w), so that each output cell lies in one box: crisp squares, more cells. Off: the input's cells, coloured by their centroids (saw-toothed borders).</Documentation>
       </IntVectorProperty>
       <Hints><ShowInMenu category="Harmonic Transfer"/></Hints>
     </SourceProxy>

@@ -2,8 +2,10 @@
 
 #include "vtkHTCoreAdapter.h"
 
+#include "vtkAppendFilter.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -13,7 +15,10 @@
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkTableBasedClipDataSet.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -34,16 +39,77 @@ int parity(const double x[3], const double n[3])
   }
   return int(sum & 1);
 }
+
+// The scalar the cuts follow (one parameter of UVW), removed from the output.
+constexpr const char* kCutArray = "vtkHTCheckerboardCut";
+
+
+// Cuts mesh along the planes x_axis = i / n (i = 1 .. boxes - 1) of the parameter array
+// UVW, slab by slab: each clip keeps the part above the border as the rest to cut and sets
+// the part below aside. The slabs are appended with their shared border points merged (the
+// two sides of one clip make the same points). Returns null when the algorithm is asked to stop.
+vtkSmartPointer<vtkUnstructuredGrid> cutAlong(
+  vtkAlgorithm* algorithm, vtkDataSet* mesh, int axis, double n, double first, double last)
+{
+  const int boxes = int(std::max(1.0, std::ceil(n - 1e-9)));
+  auto coordinate = [axis](vtkDataSet* data) {
+    vtkDataArray* uvw = data->GetPointData()->GetArray("UVW");
+    vtkNew<vtkDoubleArray> values;
+    values->SetName(kCutArray);
+    values->SetNumberOfTuples(data->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+      values->SetValue(i, uvw->GetComponent(i, axis));
+    data->GetPointData()->AddArray(values);
+  };
+  vtkSmartPointer<vtkDataSet> rest = mesh;
+  vtkNew<vtkAppendFilter> slabs;
+  slabs->MergePointsOn();
+  slabs->SetTolerance(0.0);
+  for (int i = 1; i < boxes && rest->GetNumberOfCells() > 0; ++i)
+  {
+    if (!vtkHTCoreAdapter::reportStage(algorithm, first + (last - first) * (i - 1) / boxes, kCutStages[axis]))
+      return nullptr;
+    const double border = i / n;
+    coordinate(rest);
+    double range[2];
+    rest->GetPointData()->GetArray(kCutArray)->GetRange(range);
+    if (range[1] <= border)
+      break; // all of the rest is below this border: it is the last slab
+    if (range[0] >= border)
+      continue; // all above
+    vtkNew<vtkTableBasedClipDataSet> clip;
+    clip->SetInputData(rest);
+    clip->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, kCutArray);
+    clip->SetValue(border);
+    clip->GenerateClippedOutputOn();
+    clip->Update();
+    vtkNew<vtkUnstructuredGrid> below;
+    below->ShallowCopy(clip->GetClippedOutput());
+    slabs->AddInputData(below);
+    rest = vtkSmartPointer<vtkUnstructuredGrid>::New();
+    rest->ShallowCopy(clip->GetOutput());
+  }
+  slabs->AddInputData(rest);
+  slabs->Update();
+  vtkSmartPointer<vtkUnstructuredGrid> cut = slabs->GetOutput();
+  cut->GetPointData()->RemoveArray(kCutArray);
+  return cut;
+}
+}
+
+int vtkHTCheckerboard::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
 }
 
 int vtkHTCheckerboard::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
-  vtkDataSet* output = vtkDataSet::GetData(outputVector);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   if (!input || !output)
     return 0;
-  output->ShallowCopy(input);
   if (input->GetNumberOfPoints() == 0)
     return 1;
   vtkDataArray* uvw = input->GetPointData()->GetArray("UVW");
@@ -67,7 +133,32 @@ int vtkHTCheckerboard::RequestData(
   else if (this->EqualCubes)
     vtkWarningMacro("No 'Scales' field (from HT Cuboid Map): the boxes are Cells along each of u, v, w.");
 
-  const vtkIdType np = input->GetNumberOfPoints();
+  // The input as an unstructured grid (a structured grid's hexahedra become cells of it).
+  vtkNew<vtkAppendFilter> copy;
+  copy->SetInputData(input);
+  copy->Update();
+  vtkSmartPointer<vtkUnstructuredGrid> mesh = copy->GetOutput();
+  if (this->CutAtBorders)
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      mesh = cutAlong(this, mesh, axis, n[axis], 0.9 * axis / 3.0, 0.9 * (axis + 1) / 3.0);
+      if (!mesh)
+      {
+        vtkErrorMacro("Cancelled.");
+        return 0;
+      }
+    }
+  output->ShallowCopy(mesh);
+  output->GetFieldData()->PassData(input->GetFieldData());
+  if (!vtkHTCoreAdapter::reportStage(this, 0.9, "colour the boxes"))
+  {
+    vtkErrorMacro("Cancelled.");
+    output->Initialize();
+    return 0;
+  }
+
+  uvw = output->GetPointData()->GetArray("UVW");
+  const vtkIdType np = output->GetNumberOfPoints();
   vtkNew<vtkDoubleArray> wave;
   wave->SetName("Checkerboard");
   wave->SetNumberOfTuples(np);
@@ -81,16 +172,15 @@ int vtkHTCheckerboard::RequestData(
     wave->SetValue(i, value);
   }
   output->GetPointData()->AddArray(wave);
-  this->UpdateProgress(0.5);
 
-  const vtkIdType nc = input->GetNumberOfCells();
+  const vtkIdType nc = output->GetNumberOfCells();
   vtkNew<vtkUnsignedCharArray> cellParity;
   cellParity->SetName("CheckerboardCell");
   cellParity->SetNumberOfTuples(nc);
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < nc; ++c)
   {
-    input->GetCellPoints(c, ids);
+    output->GetCellPoints(c, ids);
     double centroid[3] = { 0, 0, 0 };
     for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
       for (int d = 0; d < 3; ++d)
@@ -110,4 +200,5 @@ void vtkHTCheckerboard::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Cells: " << this->Cells << "\n";
   os << indent << "EqualCubes: " << this->EqualCubes << "\n";
+  os << indent << "CutAtBorders: " << this->CutAtBorders << "\n";
 }

@@ -10,26 +10,32 @@
  * Map), so that a cube of the checkerboard is a cube of the cuboid. Box (i, j, k) holds the
  * parameters with floor(n_u u) = i, floor(n_v v) = j, floor(n_w w) = k; its parity is
  * (i + j + k) mod 2.
- * Output: the input with
- *  - point array "Checkerboard" = sin(pi n_u u) sin(pi n_v v) sin(pi n_w w): its sign is +1
- *    on even boxes and -1 on odd ones, and it is smooth, so a slice coloured by it with the
- *    two-colour preset "HT Checkerboard" (a step at 0) has crisp box borders where the
- *    interpolated value crosses 0, even across large tetrahedra;
+ * Output: an unstructured grid. With CutAtBorders (default), the input's cells are cut
+ * along the iso-surfaces u = i / n_u, v = j / n_v, w = k / n_w of the piecewise-linear
+ * parameters (vtkTableBasedClipDataSet, slab by slab), so that every output cell lies in a
+ * single box and the boxes' borders are the iso-surfaces themselves: crisp squares on a
+ * slice or on the surface, whatever the size of the tetrahedra. The cut cells are tets,
+ * wedges and pyramids; point data are interpolated on the new points, cell data copied.
+ * Off: the input's cells as they are. Arrays added:
  *  - cell array "CheckerboardCell" = parity (0 or 1) of the box holding the cell's centroid
- *    in parameter space (piecewise constant: borders follow the tetrahedra).
+ *    in parameter space: with CutAtBorders the parity of the whole cell; without it, the
+ *    borders follow the tetrahedra (saw-toothed);
+ *  - point array "Checkerboard" = sin(pi n_u u) sin(pi n_v v) sin(pi n_w w): its sign is +1
+ *    on even boxes and -1 on odd ones, smooth, so a slice coloured by it with the two-colour
+ *    preset "HT Checkerboard" (a step at 0) is crisp too, without the cut.
  * Purely local: in a parallel run every rank colours its own piece.
  */
 #ifndef vtkHTCheckerboard_h
 #define vtkHTCheckerboard_h
 
 #include "HarmonicTransferFiltersModule.h"
-#include "vtkDataSetAlgorithm.h"
+#include "vtkUnstructuredGridAlgorithm.h"
 
-class HARMONICTRANSFERFILTERS_EXPORT vtkHTCheckerboard : public vtkDataSetAlgorithm
+class HARMONICTRANSFERFILTERS_EXPORT vtkHTCheckerboard : public vtkUnstructuredGridAlgorithm
 {
 public:
   static vtkHTCheckerboard* New();
-  vtkTypeMacro(vtkHTCheckerboard, vtkDataSetAlgorithm);
+  vtkTypeMacro(vtkHTCheckerboard, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -47,13 +53,23 @@ public:
   vtkBooleanMacro(EqualCubes, bool);
   ///@}
 
+  ///@{
+  /// Cut the cells along the boxes' borders (default on), so that each output cell lies in
+  /// one box; off: the input's cells, coloured by their centroids.
+  vtkSetMacro(CutAtBorders, bool);
+  vtkGetMacro(CutAtBorders, bool);
+  vtkBooleanMacro(CutAtBorders, bool);
+  ///@}
+
 protected:
   vtkHTCheckerboard() = default;
   ~vtkHTCheckerboard() override = default;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Cells = 8;
   bool EqualCubes = true;
+  bool CutAtBorders = true;
 
 private:
   vtkHTCheckerboard(const vtkHTCheckerboard&) = delete;

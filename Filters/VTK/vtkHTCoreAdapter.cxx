@@ -16,6 +16,8 @@
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <cctype>
+#include <string>
 #include <vector>
 
 namespace vtkHTCoreAdapter
@@ -231,10 +233,33 @@ bool consumeAbort(vtkAlgorithm* algorithm)
 }
 }
 
+std::string menuLabel(const char* className)
+{
+  std::string name = className ? className : "";
+  if (name.rfind("vtkHT", 0) != 0)
+    return name;
+  std::string label = "HT";
+  for (size_t i = 5; i < name.size(); ++i)
+  {
+    if (std::isupper(static_cast<unsigned char>(name[i])))
+      label += ' ';
+    label += name[i];
+  }
+  return label;
+}
+
+void setProgressText(vtkAlgorithm* algorithm, const char* stage)
+{
+  std::string text = menuLabel(algorithm->GetClassName());
+  if (stage && *stage)
+    text += std::string(": ") + stage;
+  algorithm->SetProgressText(text.c_str());
+}
+
 ht::ProgressCallback progressOf(vtkAlgorithm* algorithm, double first, double last)
 {
   return [algorithm, first, last](double fraction, const char* stage) {
-    algorithm->SetProgressText(stage);
+    setProgressText(algorithm, stage);
     algorithm->UpdateProgress(first + (last - first) * fraction);
     return !consumeAbort(algorithm);
   };
@@ -242,7 +267,7 @@ ht::ProgressCallback progressOf(vtkAlgorithm* algorithm, double first, double la
 
 bool reportStage(vtkAlgorithm* algorithm, double fraction, const char* stage)
 {
-  algorithm->SetProgressText(stage);
+  setProgressText(algorithm, stage);
   algorithm->UpdateProgress(fraction);
   return !consumeAbort(algorithm);
 }

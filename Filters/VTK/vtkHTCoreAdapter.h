@@ -46,6 +46,14 @@ void setField(vtkFieldData* fields, const char* name, double value);
 void setField(vtkFieldData* fields, const char* name, const std::string& value);
 double getField(vtkFieldData* fields, const char* name, double fallback);
 
+// The filter's name in ParaView's menu from its class name: "vtkHTCuboidMap" -> "HT Cuboid Map"
+// (other names are returned as they are).
+std::string menuLabel(const char* className);
+
+// Sets the progress text that ParaView's status bar shows next to the progress bar:
+// "HT Cuboid Map: integrate" (the filter's menu label and the stage, when there is one).
+void setProgressText(vtkAlgorithm* algorithm, const char* stage);
+
 // A progress callback reporting through algorithm->UpdateProgress between first and
 // last, and honouring abort requests (algorithm->CheckAbort(): its AbortExecute flag, set
 // by ParaView's cancel, or an aborted upstream filter). A core function given it returns

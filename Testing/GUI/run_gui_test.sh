@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Starts the real ParaView GUI under Xvfb with the plugin on PV_PLUGIN_PATH and runs a
-# script inside it (gui_pipeline.py unless a third argument names another one here).
+# script inside it (gui_pipeline.py unless a third argument names another one here), which
+# writes its result (first line "ok") and its screenshots into OUT_DIR.
 #   run_gui_test.sh PLUGIN_DIR OUT_DIR [SCRIPT]
 set -u
 plugin_dir="$1"
@@ -22,7 +23,11 @@ mkdir -p "$HOME"
 # shows on a fresh profile from a timer; the dialog is modal, and a script that loads a
 # state (LoadState first deletes the views, which runs the event loop) waits for it to be
 # closed (docs/troubleshooting.md).
-timeout 300 xvfb-run -a -s "-screen 0 1280x1024x24" paraview --dr --script="$here/$script" --exit \
+# The journeys (journey_*.py, gui_journey.py) end the application themselves once the
+# event loop has repainted the window and they have grabbed it; the other scripts use --exit.
+exit_option=(--exit)
+case "$script" in journey_*) exit_option=() ;; esac
+timeout 300 xvfb-run -a -s "-screen 0 1280x1024x24" paraview --dr --script="$here/$script" "${exit_option[@]}" \
   >"$out_dir/gui_stdout.txt" 2>&1
 status=$?
 if [ ! -f "$result" ]; then

@@ -2,7 +2,8 @@
 # CLI's behaviour on bad input, and pvpython tests of the plugin.
 include(GoogleTest)
 add_executable(TestPipeline TestPipeline.cxx)
-target_link_libraries(TestPipeline PRIVATE HarmonicTransferApp GTest::gtest_main VTK::IOXML VTK::FiltersSources VTK::FiltersGeneral)
+target_link_libraries(TestPipeline PRIVATE HarmonicTransferApp GTest::gtest_main VTK::IOXML VTK::FiltersSources VTK::FiltersGeneral
+  VTK::FiltersVerdict)
 target_compile_definitions(TestPipeline PRIVATE HT_SHARED_DATA_DIR="${HT_SHARED_DATA_DIR}")
 gtest_discover_tests(TestPipeline DISCOVERY_TIMEOUT 60 PROPERTIES LABELS pipeline)
 

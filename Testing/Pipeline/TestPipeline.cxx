@@ -4,8 +4,11 @@
 #include "SurfaceIO.h"
 
 #include "vtkCellData.h"
+#include "vtkCellSizeFilter.h"
 #include "vtkDataArray.h"
+#include "vtkHTCheckerboard.h"
 #include "vtkHTTetrahedralize.h"
+#include "vtkIdList.h"
 #include "vtkMath.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
@@ -19,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include <sys/stat.h>
 
@@ -217,4 +221,85 @@ TEST(Pipeline, BoundaryKeepsTheInputPointsAndCells)
     surface->GetPoint(p, y);
     EXPECT_EQ(vtkMath::Distance2BetweenPoints(x, y), 0.0);
   }
+}
+
+namespace
+{
+// Cells of a HT Checkerboard output that straddle a box border: some point's n_k x_k
+// (clamped to the cuboid [0, n_k]) lies more than tolerance outside the box of the cell's
+// centroid, along some axis.
+vtkIdType cellsAcrossBorders(vtkUnstructuredGrid* board, double tolerance)
+{
+  const double n[3] = { fieldValue(board, "CheckerboardBoxesU"), fieldValue(board, "CheckerboardBoxesV"),
+    fieldValue(board, "CheckerboardBoxesW") };
+  vtkDataArray* uvw = board->GetPointData()->GetArray("UVW");
+  vtkNew<vtkIdList> ids;
+  vtkIdType across = 0;
+  for (vtkIdType c = 0; c < board->GetNumberOfCells(); ++c)
+  {
+    board->GetCellPoints(c, ids);
+    bool inOneBox = true;
+    for (int k = 0; k < 3 && inOneBox; ++k)
+    {
+      auto scaled = [&](vtkIdType point) { return std::clamp(n[k] * uvw->GetComponent(point, k), 0.0, n[k]); };
+      double centre = 0;
+      for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+        centre += scaled(ids->GetId(i)) / double(ids->GetNumberOfIds());
+      const double box = std::min(std::floor(centre), std::ceil(n[k] - 1e-9) - 1.0);
+      for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+        inOneBox = inOneBox && scaled(ids->GetId(i)) > box - tolerance && scaled(ids->GetId(i)) < box + 1 + tolerance;
+    }
+    across += inOneBox ? 0 : 1;
+  }
+  return across;
+}
+
+double totalVolume(vtkDataSet* mesh)
+{
+  vtkNew<vtkCellSizeFilter> sizes;
+  sizes->SetInputData(mesh);
+  sizes->ComputeVertexCountOff();
+  sizes->ComputeLengthOff();
+  sizes->ComputeAreaOff();
+  sizes->Update();
+  vtkDataArray* volumes = vtkDataSet::SafeDownCast(sizes->GetOutput())->GetCellData()->GetArray("Volume");
+  double sum = 0;
+  for (vtkIdType c = 0; c < volumes->GetNumberOfTuples(); ++c)
+    sum += volumes->GetComponent(c, 0);
+  return sum;
+}
+}
+
+// Crisp squares: HT Checkerboard cuts the tets along the iso-surfaces of u, v, w at the
+// boxes' borders, so each output cell lies in a single box (its points' parameters within
+// the box of its centroid, to 1e-6 of a box) and the cut keeps the solid's volume; without
+// the cut many tets straddle a border (the saw-toothed squares).
+TEST(Pipeline, CheckerboardCellsLieInOneBox)
+{
+  ParameterizeResult result;
+  std::string error;
+  ParameterizeOptions options;
+  options.targetVertices = 1500;
+  options.enforceBijectivity = false;
+  ASSERT_TRUE(parameterize(ellipsoid(1.5, 1.0, 0.8), nullptr, options, result, error)) << error;
+  vtkNew<vtkHTCheckerboard> board;
+  board->SetInputData(result.volume);
+  board->SetCells(5);
+  board->Update();
+  vtkUnstructuredGrid* cut = board->GetOutput();
+  ASSERT_GT(cut->GetNumberOfCells(), result.volume->GetNumberOfCells());
+  EXPECT_EQ(cellsAcrossBorders(cut, 1e-6), 0) << "of " << cut->GetNumberOfCells() << " cells";
+  EXPECT_NEAR(totalVolume(cut), totalVolume(result.volume), 1e-9 * totalVolume(result.volume));
+  ASSERT_NE(cut->GetCellData()->GetArray("CheckerboardCell"), nullptr);
+  ASSERT_NE(cut->GetPointData()->GetArray("Checkerboard"), nullptr);
+  EXPECT_EQ(cut->GetPointData()->GetArray("vtkHTCheckerboardCut"), nullptr);
+  double parities[2];
+  cut->GetCellData()->GetArray("CheckerboardCell")->GetRange(parities);
+  EXPECT_EQ(parities[0], 0.0);
+  EXPECT_EQ(parities[1], 1.0);
+
+  board->CutAtBordersOff();
+  board->Update();
+  EXPECT_EQ(board->GetOutput()->GetNumberOfCells(), result.volume->GetNumberOfCells());
+  EXPECT_GT(cellsAcrossBorders(board->GetOutput(), 1e-6), board->GetOutput()->GetNumberOfCells() / 20);
 }

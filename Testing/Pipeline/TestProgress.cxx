@@ -39,6 +39,7 @@ namespace
 struct Watcher
 {
   std::vector<double> fractions;
+  std::vector<std::string> texts; // the algorithm's progress text at each event
   std::vector<std::string> errors;
   double abortAt = 2.0; // > 1: never
   bool aborted = false;
@@ -48,6 +49,8 @@ struct Watcher
     auto* self = static_cast<Watcher*>(clientData);
     const double fraction = *static_cast<double*>(callData);
     self->fractions.push_back(fraction);
+    const char* text = static_cast<vtkAlgorithm*>(caller)->GetProgressText();
+    self->texts.emplace_back(text ? text : "");
     // Once, as a user presses cancel once.
     if (fraction >= self->abortAt && !self->aborted)
     {
@@ -73,6 +76,7 @@ struct Watcher
   void reset()
   {
     fractions.clear();
+    texts.clear();
     errors.clear();
     aborted = false;
   }
@@ -87,13 +91,20 @@ struct Watcher
   }
 };
 
-void expectMonotonic(const Watcher& w, size_t minInterior, const char* name)
+void expectMonotonic(const Watcher& w, size_t minInterior, const char* name, const std::string& label)
 {
   ASSERT_FALSE(w.fractions.empty()) << name;
   for (size_t i = 1; i < w.fractions.size(); ++i)
     EXPECT_GE(w.fractions[i], w.fractions[i - 1]) << name << " step " << i;
   EXPECT_GE(w.interior().size(), minInterior) << name;
   EXPECT_DOUBLE_EQ(w.fractions.back(), 1.0) << name;
+  // ParaView's status bar shows the progress text: the filter's menu label and its stage.
+  for (size_t i = 0; i < w.texts.size(); ++i)
+    if (w.fractions[i] > 0 && w.fractions[i] < 1)
+    {
+      EXPECT_EQ(w.texts[i].rfind(label + ": ", 0), 0u) << name << " step " << i << ": '" << w.texts[i] << "'";
+      EXPECT_GT(w.texts[i].size(), label.size() + 2) << name << " step " << i;
+    }
   EXPECT_TRUE(w.errors.empty()) << name << ": " << (w.errors.empty() ? "" : w.errors.front());
 }
 
@@ -142,17 +153,17 @@ TEST(Progress, EveryParameterizationFilterReportsIncreasingFractions)
   ASSERT_GT(chain.cuboid->GetOutput()->GetNumberOfPoints(), 0);
   // Tetrahedralize: prepare, TetGen, boundary. Partition: partition, flat elements.
   // Forms: assembly and one per solve. Cuboid map: scale, integrate, quality, arrays.
-  expectMonotonic(chain.wTets, 2, "tetrahedralize");
-  expectMonotonic(chain.wPartition, 2, "partition");
-  expectMonotonic(chain.wForms, 4, "harmonic forms");
-  expectMonotonic(chain.wCuboid, 3, "cuboid map");
+  expectMonotonic(chain.wTets, 2, "tetrahedralize", "HT Tetrahedralize");
+  expectMonotonic(chain.wPartition, 2, "partition", "HT Boundary Partition");
+  expectMonotonic(chain.wForms, 4, "harmonic forms", "HT Harmonic Forms");
+  expectMonotonic(chain.wCuboid, 3, "cuboid map", "HT Cuboid Map");
 
   vtkNew<vtkHTCheckerboard> checkerboard;
   Watcher wChecker;
   wChecker.watch(checkerboard);
   checkerboard->SetInputConnection(chain.cuboid->GetOutputPort());
   checkerboard->Update();
-  expectMonotonic(wChecker, 1, "checkerboard");
+  expectMonotonic(wChecker, 1, "checkerboard", "HT Checkerboard");
 
   vtkNew<vtkHTHexMesh> hex;
   Watcher wHex;
@@ -160,7 +171,7 @@ TEST(Progress, EveryParameterizationFilterReportsIncreasingFractions)
   hex->SetInputConnection(chain.cuboid->GetOutputPort());
   hex->SetDimensions(5, 5, 5);
   hex->Update();
-  expectMonotonic(wHex, 2, "hex mesh");
+  expectMonotonic(wHex, 2, "hex mesh", "HT Hex Mesh");
 }
 
 TEST(Progress, TransferFiltersReportIncreasingFractions)
@@ -176,7 +187,7 @@ TEST(Progress, TransferFiltersReportIncreasingFractions)
   transfer->SetArapIterations(4);
   transfer->Update();
   // Locators, ARAP start, and one per ARAP iteration.
-  expectMonotonic(wTransfer, 5, "structure transfer");
+  expectMonotonic(wTransfer, 5, "structure transfer", "HT Structure Transfer");
 
   vtkNew<vtkHTMorph> morph;
   Watcher wMorph;
@@ -184,7 +195,7 @@ TEST(Progress, TransferFiltersReportIncreasingFractions)
   morph->SetInputConnection(0, source.cuboid->GetOutputPort());
   morph->SetInputConnection(1, target.cuboid->GetOutputPort());
   morph->UpdateTimeStep(0.5);
-  expectMonotonic(wMorph, 2, "morph");
+  expectMonotonic(wMorph, 2, "morph", "HT Morph");
 
   vtkNew<vtkHTFieldTransfer> field;
   Watcher wField;
@@ -192,7 +203,7 @@ TEST(Progress, TransferFiltersReportIncreasingFractions)
   field->SetInputConnection(0, source.cuboid->GetOutputPort());
   field->SetInputConnection(1, target.cuboid->GetOutputPort());
   field->Update();
-  expectMonotonic(wField, 3, "field transfer");
+  expectMonotonic(wField, 3, "field transfer", "HT Field Transfer");
 }
 
 // Aborting each filter of the chain in turn, at its first interior progress report: the

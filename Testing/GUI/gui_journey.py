@@ -1,0 +1,138 @@
+"""What the GUI journeys (Testing/GUI/journey_*.py, run inside the real ParaView application
+by run_gui_test.sh) share: the result file, the checks of a screenshot, a grab of the whole
+application window, and the plugin's menu category.
+
+A journey records failures with check(); finish() writes HT_GUI_RESULT: "ok" and the
+journey's notes, or the failures (paraview's exit status does not tell)."""
+import os
+import threading
+import time
+import traceback
+
+import numpy
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+ROOT = os.environ["HT_SOURCE_DIR"]
+DATA = os.path.join(ROOT, "Data")
+OUT = os.path.dirname(os.environ["HT_GUI_RESULT"])
+MENU_CATEGORY = "Harmonic Transfer"
+
+
+class Journey:
+    def __init__(self):
+        self.failures = []
+        self.notes = []
+        self.start = time.time()
+
+    def check(self, condition, message):
+        if not condition:
+            self.failures.append(message)
+        return condition
+
+    def note(self, text):
+        self.notes.append(text)
+
+    def run(self, body, window_png=None):
+        """Runs body(self), catching what the GUI's Python raises. Then, with window_png,
+        lets the application's event loop repaint the window for a second and grabs it
+        (grab_window) from a thread; writes the result and ends the application, as
+        run_gui_test.sh starts it without --exit for this."""
+        try:
+            body(self)
+        except Exception:  # report anything, then let the wrapper fail
+            self.failures.append(traceback.format_exc())
+        self.note(f"{time.time() - self.start:.1f} s in the GUI's Python")
+
+        def finish():
+            if window_png:
+                time.sleep(1.5)
+                try:
+                    self.check(grab_window(window_png), "the display could not be grabbed")
+                except Exception:
+                    self.failures.append(traceback.format_exc())
+            with open(os.environ["HT_GUI_RESULT"], "w") as result:
+                lines = ["ok"] + self.notes if not self.failures else self.failures
+                result.write("\n".join(lines) + "\n")
+            # The wrapper waits for the application: end it, the result is written.
+            os._exit(0)
+
+        # The script must return for the event loop to run; the thread finishes later.
+        threading.Thread(target=finish, daemon=True).start()
+
+
+def read_png(path):
+    """The RGB pixels of a PNG as an (ny, nx, 3) int array, top row first."""
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    nx, ny, _ = image.GetDimensions()
+    if nx * ny <= 1:
+        raise RuntimeError(f"{path} is not a readable PNG")
+    channels = vtk_to_numpy(image.GetPointData().GetScalars())
+    return channels[:, :3].astype(int).reshape(ny, nx, 3)[::-1]
+
+
+# Colour classes of the pixels (rgb: (..., 3) int array), for "the expected colours are
+# present" without depending on the exact shading.
+def reddish(rgb):
+    return (rgb[..., 0] > rgb[..., 2] + 60) & (rgb[..., 0] > rgb[..., 1] + 30)
+
+
+def bluish(rgb):
+    return (rgb[..., 2] > rgb[..., 0] + 60) & (rgb[..., 2] > rgb[..., 1] + 10)
+
+
+def near(colour, tolerance=40):
+    """A class of the pixels within tolerance (sum of |difference| in 0..255) of colour (0..1)."""
+    target = numpy.array([int(255 * c) for c in colour])
+    return lambda rgb: numpy.abs(rgb - target).sum(axis=-1) < tolerance
+
+
+def check_screenshot(journey, png, expected, min_drawn=0.05, min_colours=50, background=(255, 255, 255)):
+    """Checks the screenshot png: at least min_drawn of it differs from the background, it has
+    min_colours distinct colours, and each colour class of expected ({name: (class,
+    min_fraction)}) covers min_fraction of the drawn pixels. Returns the pixels."""
+    rgb = read_png(png)
+    drawn = ~(rgb == background).all(axis=2)
+    colours = len(numpy.unique(rgb[drawn].reshape(-1, 3), axis=0))
+    name = os.path.basename(png)
+    summary = [f"{name}: {drawn.mean():.1%} drawn, {colours} colours"]
+    journey.check(drawn.mean() >= min_drawn and colours >= min_colours,
+                  f"{name} is nearly blank: {drawn.mean():.1%} drawn, {colours} colours")
+    for label, (pixels_of, min_fraction) in expected.items():
+        fraction = float(pixels_of(rgb)[drawn].sum()) / max(int(drawn.sum()), 1)
+        summary.append(f"{fraction:.1%} {label}")
+        journey.check(fraction >= min_fraction,
+                      f"{name}: {fraction:.2%} of the drawn pixels are {label}, expected >= {min_fraction:.0%}")
+    journey.note(", ".join(summary))
+    return rgb
+
+
+def grab_window(png):
+    """Saves what the X display shows (the whole ParaView window under Xvfb) to png, for a
+    person to look at: the menus, the pipeline browser and the status bar as a user sees them.
+    Returns False when the display cannot be read."""
+    try:
+        from PIL import ImageGrab
+    except ImportError:
+        return False
+    ImageGrab.grab(xdisplay=os.environ.get("DISPLAY", "")).save(png)
+    return True
+
+
+def check_menu_category(journey, simple, names):
+    """Each proxy of names is a filter in the plugin's menu category with a help text."""
+    from paraview import servermanager
+    pxm = servermanager.ProxyManager()
+    for name in names:
+        if not journey.check(hasattr(simple, name), f"{name} is not available: the plugin did not auto-load"):
+            continue
+        prototype = pxm.SMProxyManager.GetPrototypeProxy("filters", name)
+        hints = prototype.GetHints() if prototype else None
+        menu = hints.FindNestedElementByName("ShowInMenu") if hints else None
+        category = menu.GetAttribute("category") if menu else None
+        journey.check(category == MENU_CATEGORY, f"{name} is in menu category {category!r}")
+        documentation = prototype.GetDocumentation() if prototype else None
+        journey.check(documentation is not None and bool(documentation.GetShortHelp()), f"{name} has no help text")
