@@ -66,7 +66,7 @@ def build(data, vertices, view_size=(1200, 450)):
     cut = simple.Slice(registrationName="checkerboard slice", Input=moved)
     cut.SliceType.Origin = [3.4, 0.0, 0.0]
     cut.SliceType.Normal = [0.0, 0.3, 1.0]
-    ht_presets.color_by_checkerboard(simple.Show(cut, view))
+    ht_presets.color_by_checkerboard(simple.Show(cut, view), cells=True)
     outline = simple.Show(moved, view)
     outline.SetRepresentationType("Feature Edges")
     simple.ColorBy(outline, None)

@@ -5,7 +5,9 @@
 #include "vtkAppendFilter.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkAbstractArray.h"
 #include "vtkDataObject.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -42,12 +44,12 @@ int parity(const double x[3], const double n[3])
 
 // The scalar the cuts follow (one parameter of UVW), removed from the output.
 constexpr const char* kCutArray = "vtkHTCheckerboardCut";
-
+const char* const kCutStages[3] = { "cut along u", "cut along v", "cut along w" };
 
 // Cuts mesh along the planes x_axis = i / n (i = 1 .. boxes - 1) of the parameter array
 // UVW, slab by slab: each clip keeps the part above the border as the rest to cut and sets
-// the part below aside. The slabs are appended with their shared border points merged (the
-// two sides of one clip make the same points). Returns null when the algorithm is asked to stop.
+// the part below aside. The slabs are appended with their shared border points merged, so
+// the border faces are inner faces of one mesh. Returns null when the algorithm is asked to stop.
 vtkSmartPointer<vtkUnstructuredGrid> cutAlong(
   vtkAlgorithm* algorithm, vtkDataSet* mesh, int axis, double n, double first, double last)
 {
@@ -59,12 +61,18 @@ vtkSmartPointer<vtkUnstructuredGrid> cutAlong(
     values->SetNumberOfTuples(data->GetNumberOfPoints());
     for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
       values->SetValue(i, uvw->GetComponent(i, axis));
+    // Made the active scalars, which the clip does not pass on (SetActiveScalars keeps the
+    // array that was active, SetScalars would remove it).
     data->GetPointData()->AddArray(values);
+    data->GetPointData()->SetActiveScalars(kCutArray);
   };
   vtkSmartPointer<vtkDataSet> rest = mesh;
   vtkNew<vtkAppendFilter> slabs;
   slabs->MergePointsOn();
-  slabs->SetTolerance(0.0);
+  // The two sides of a clip interpolate their border points along the edges in opposite
+  // directions, which may differ in the last bits: merge within 1e-10 of the mesh's size.
+  slabs->SetTolerance(1e-10 * std::max(mesh->GetLength(), 1e-300));
+  slabs->ToleranceIsAbsoluteOn();
   for (int i = 1; i < boxes && rest->GetNumberOfCells() > 0; ++i)
   {
     if (!vtkHTCoreAdapter::reportStage(algorithm, first + (last - first) * (i - 1) / boxes, kCutStages[axis]))
@@ -94,6 +102,19 @@ vtkSmartPointer<vtkUnstructuredGrid> cutAlong(
   vtkSmartPointer<vtkUnstructuredGrid> cut = slabs->GetOutput();
   cut->GetPointData()->RemoveArray(kCutArray);
   return cut;
+}
+}
+
+namespace
+{
+void restoreActiveArrays(vtkDataSetAttributes* from, vtkDataSetAttributes* to)
+{
+  for (int attribute = 0; attribute < vtkDataSetAttributes::NUM_ATTRIBUTES; ++attribute)
+  {
+    vtkAbstractArray* active = from->GetAbstractAttribute(attribute);
+    if (active && active->GetName() && to->GetAbstractArray(active->GetName()))
+      to->SetActiveAttribute(active->GetName(), attribute);
+  }
 }
 }
 
@@ -150,6 +171,10 @@ int vtkHTCheckerboard::RequestData(
     }
   output->ShallowCopy(mesh);
   output->GetFieldData()->PassData(input->GetFieldData());
+  // The input's active arrays stay active (the cuts drop them), so that ParaView colours
+  // the output as it coloured the input.
+  restoreActiveArrays(input->GetPointData(), output->GetPointData());
+  restoreActiveArrays(input->GetCellData(), output->GetCellData());
   if (!vtkHTCoreAdapter::reportStage(this, 0.9, "colour the boxes"))
   {
     vtkErrorMacro("Cancelled.");

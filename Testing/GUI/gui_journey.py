@@ -5,7 +5,6 @@ application window, and the plugin's menu category.
 A journey records failures with check(); finish() writes HT_GUI_RESULT: "ok" and the
 journey's notes, or the failures (paraview's exit status does not tell)."""
 import os
-import threading
 import time
 import traceback
 
@@ -33,32 +32,47 @@ class Journey:
     def note(self, text):
         self.notes.append(text)
 
-    def run(self, body, window_png=None):
-        """Runs body(self), catching what the GUI's Python raises. Then, with window_png,
-        lets the application's event loop repaint the window for a second and grabs it
-        (grab_window) from a thread; writes the result and ends the application, as
-        run_gui_test.sh starts it without --exit for this."""
-        try:
-            body(self)
-        except Exception:  # report anything, then let the wrapper fail
-            self.failures.append(traceback.format_exc())
-        self.note(f"{time.time() - self.start:.1f} s in the GUI's Python")
+    def run(self, body, window_png=None, when_shown=False):
+        """Runs body(self), catching what the GUI's Python raises; with when_shown, only once
+        the application's window is on the display. The script then returns, the
+        application's event loop runs, and a repeating timer of the render view's Qt
+        interactor grabs the window into window_png (grab_window) as soon as it is painted
+        (some seconds after the start), writes the result and ends the application
+        (run_gui_test.sh starts it without --exit, which would quit before the timer)."""
+        def run_body():
+            try:
+                body(self)
+            except Exception:  # report anything, then let the wrapper fail
+                self.failures.append(traceback.format_exc())
+            self.note(f"{time.time() - self.start:.1f} s in the GUI's Python")
 
-        def finish():
+        if not when_shown:
+            run_body()
+        ticks = []
+
+        def tick(*_):
+            ticks.append(1)
+            if when_shown and len(ticks) == 1:
+                self.start = time.time()
+            if (window_png or when_shown) and not window_shown() and len(ticks) < 20:
+                return  # not painted yet: wait for the next tick
+            if when_shown and not hasattr(self, "_body_done"):
+                self._body_done = True
+                run_body()
             if window_png:
-                time.sleep(1.5)
                 try:
-                    self.check(grab_window(window_png), "the display could not be grabbed")
+                    self.check(grab_window(window_png), "the application's window never appeared on the display")
                 except Exception:
                     self.failures.append(traceback.format_exc())
             with open(os.environ["HT_GUI_RESULT"], "w") as result:
-                lines = ["ok"] + self.notes if not self.failures else self.failures
+                lines = (["ok"] if not self.failures else self.failures + ["notes:"]) + self.notes
                 result.write("\n".join(lines) + "\n")
-            # The wrapper waits for the application: end it, the result is written.
             os._exit(0)
 
-        # The script must return for the event loop to run; the thread finishes later.
-        threading.Thread(target=finish, daemon=True).start()
+        from paraview import simple
+        view = simple.GetActiveViewOrCreate("RenderView")
+        self._timer_observer = view.GetRenderWindow().GetInteractor().AddObserver("TimerEvent", tick)
+        view.GetRenderWindow().GetInteractor().CreateRepeatingTimer(1000)
 
 
 def read_png(path):
@@ -110,15 +124,25 @@ def check_screenshot(journey, png, expected, min_drawn=0.05, min_colours=50, bac
     return rgb
 
 
+def _display_image():
+    from PIL import ImageGrab
+    return ImageGrab.grab(xdisplay=os.environ.get("DISPLAY", ""))
+
+
+def window_shown():
+    """True once the X display (Xvfb, no window manager: black where no window is) shows
+    something, i.e. the application's window is painted."""
+    return max(high for _, high in _display_image().getextrema()) > 0
+
+
 def grab_window(png):
-    """Saves what the X display shows (the whole ParaView window under Xvfb) to png, for a
-    person to look at: the menus, the pipeline browser and the status bar as a user sees them.
-    Returns False when the display cannot be read."""
-    try:
-        from PIL import ImageGrab
-    except ImportError:
+    """Saves what the X display shows (the ParaView window under Xvfb) to png, for a person
+    to look at: the menus, the pipeline browser and the status bar as a user sees them.
+    False while the display is still black (the window not yet painted)."""
+    image = _display_image()
+    if max(high for _, high in image.getextrema()) == 0:
         return False
-    ImageGrab.grab(xdisplay=os.environ.get("DISPLAY", "")).save(png)
+    image.save(png)
     return True
 
 

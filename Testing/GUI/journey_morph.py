@@ -1,17 +1,60 @@
 """Journey 2 in the real ParaView application (run_gui_test.sh): load the demo state
-(examples/demo_pipeline.pvsm, data searched under Data/) and play the morph with the
-animation scene that the time toolbar's Play button drives. Checks that every time step of
-the morph was played, that the knot moves between the first and the last frame (its bounds
-in the data, and the pixels of the view), and saves the first, middle and last frames side
-by side."""
+examples/demo_pipeline.pvsm as File > Load State does with "Search files under specified
+directory" = Data/ (the README's instructions), then play the morph with the animation
+scene that the time toolbar's Play button drives. Checks the loaded pipeline, that every
+time step of the morph was played, that the knot moves between the first and the last
+frame (its bounds in the data, and the pixels of the view), and saves the first, middle and
+last frames side by side.
+
+The loading follows pqLoadStateReaction::loadState of ParaView 5.11: a LoadStateOptions
+proxy, its DataDirectory preset to the state file's folder, PrepareToLoad, the proxy
+initialized; the Load State Options dialog, shown because the state has data files, edits
+this proxy's properties (set here by the same names and the text the dialog's combo box
+shows); the views are removed; Load(). Not driven: the file dialog and the options
+dialog's widgets themselves, and the GUI-only flags pqPVApplicationCore sets around Load()
+(clearViewsForLoadingState, setLoadingState)."""
 import os
 import sys
+import time
 
 import numpy
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.environ["HT_GUI_DIR"])  # --script gives no __file__
 import gui_journey  # noqa: E402
 from gui_journey import OUT, ROOT, DATA, check_screenshot, read_png  # noqa: E402
+
+
+def load_state_as_the_dialog_does(j, simple, state):
+    """File > Load State, "Search files under specified directory" = Data/; False when the
+    state could not be prepared."""
+    from paraview import servermanager
+    start = time.time()
+    options = servermanager._getPyProxy(servermanager.ProxyManager().NewProxy("options", "LoadStateOptions"))
+    options.DataDirectory = os.path.dirname(state)
+    if not j.check(options.PrepareToLoad(state), f"LoadStateOptions cannot read {state}"):
+        return False
+    servermanager.ParaViewPipelineController().InitializeProxy(options)
+    j.check(options.HasDataFiles(), "the state names no data files: the options dialog would not be shown")
+    # The dialog's choice, by the text the user sees in its combo box.
+    options.LoadStateDataFileOptions = "Search files under specified directory"
+    j.check(options.GetProperty("LoadStateDataFileOptions").GetData() == "Search files under specified directory"
+            and options.SMProxy.GetProperty("LoadStateDataFileOptions").GetElement(0) == options.SMProxy.USE_DATA_DIRECTORY,
+            "the option 'Search files under specified directory' is not the data-directory mode")
+    options.DataDirectory = DATA
+    simple.RemoveViewsAndLayouts()
+    j.check(options.Load(), "LoadStateOptions.Load() failed")
+    readers = [proxy for proxy in simple.GetSources().values() if proxy.GetXMLName() == "XMLPolyDataReader"]
+    found = [os.path.realpath(proxy.FileName[0]) for proxy in readers]
+    j.check(len(readers) == 3 and all(path.startswith(os.path.realpath(DATA) + os.sep) and os.path.isfile(path)
+                                      for path in found),
+            f"the readers' files were not found under Data/: {found}")
+    sources = {name: proxy for (name, _), proxy in simple.GetSources().items()}
+    j.note(f"state loaded in {time.time() - start:.1f} s, {len(sources)} sources")
+    for name in ("blob cuboid map", "sphere cuboid map", "knot transfer", "morph", "blob checkerboard"):
+        proxy = sources.get(name)
+        if j.check(proxy is not None, f"no {name} in the loaded state"):
+            j.check(proxy.GetDataInformation(0).GetNumberOfPoints() > 0, f"{name} is empty")
+    return True
 
 
 def journey(j):
@@ -20,13 +63,18 @@ def journey(j):
     from vtkmodules.vtkCommonDataModel import vtkImageData
     from vtkmodules.vtkIOImage import vtkPNGWriter
 
-    simple.LoadState(os.path.join(ROOT, "examples", "demo_pipeline.pvsm"), data_directory=DATA)
+    if not load_state_as_the_dialog_does(j, simple, os.path.join(ROOT, "examples", "demo_pipeline.pvsm")):
+        return
     morph = simple.FindSource("morph")
     if not j.check(morph is not None, "no source 'morph' in the demo state"):
         return
     steps = list(morph.TimestepValues)
     j.check(len(steps) == 11, f"the morph has {len(steps)} time steps, 11 expected")
-    view = simple.GetActiveView() or simple.GetRenderViews()[0]
+    views = simple.GetRenderViews()
+    if not j.check(views, "the state made no render view"):
+        return
+    view = views[0]
+    j.check(simple.GetLayout(view) is not None, "the state's render view is in no layout, so the window does not show it")
     scene = simple.GetAnimationScene()
     scene.UpdateAnimationUsingDataTimeSteps()
     scene.PlayMode = "Snap To TimeSteps"

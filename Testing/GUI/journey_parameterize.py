@@ -6,7 +6,7 @@ application window for the user guide."""
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.environ["HT_GUI_DIR"])  # --script gives no __file__
 import gui_journey  # noqa: E402
 from gui_journey import DATA, OUT, bluish, check_screenshot, reddish  # noqa: E402
 

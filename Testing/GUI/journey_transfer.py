@@ -7,7 +7,7 @@ with HT Hex Mesh from the transferred field's output. Checks each output and the
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.environ["HT_GUI_DIR"])  # --script gives no __file__
 import gui_journey  # noqa: E402
 from gui_journey import DATA, OUT, bluish, check_screenshot, reddish  # noqa: E402
 
@@ -15,7 +15,9 @@ from gui_journey import DATA, OUT, bluish, check_screenshot, reddish  # noqa: E4
 def parameterize(simple, path, vertices):
     tets = simple.HTTetrahedralize(Input=simple.OpenDataFile(path), TargetVertices=vertices)
     forms = simple.HTHarmonicForms(Input=simple.OutputPort(simple.HTBoundaryPartition(Input=tets), 0))
-    return simple.HTCuboidMap(Input=forms)
+    # The harmonic map (no optimization): this journey is about the transfers, and the
+    # optimization costs seconds per shape.
+    return simple.HTCuboidMap(Input=forms, EnforceBijectivity=0)
 
 
 def journey(j):
@@ -84,6 +86,8 @@ def journey(j):
     view.CameraFocalPoint = [3.4, 0.0, 0.0]
     view.CameraViewUp = [0.0, 0.0, 1.0]
     simple.ResetCamera(view)
+    view.CameraParallelProjection = 1
+    simple.GetActiveCamera().Zoom(2.4)  # the reset fits a sphere: the wide picture is then mostly empty
     simple.Render(view)
     png = os.path.join(OUT, "transfer.png")
     simple.SaveScreenshot(png, view, ImageResolution=[1200, 450])

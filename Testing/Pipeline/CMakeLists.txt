@@ -112,13 +112,15 @@ if (HT_BUILD_PLUGIN AND HT_PVPYTHON AND HT_XVFB_RUN)
   endif ()
   find_program(HT_PARAVIEW paraview)
   if (HT_PARAVIEW)
-    add_test(NAME gui.paraview_app
-      COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/GUI/run_gui_test.sh"
-        "$<TARGET_FILE_DIR:HarmonicTransfer>" "${CMAKE_BINARY_DIR}/Testing/Temporary/gui")
-    add_test(NAME gui.demo_state
-      COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/GUI/run_gui_test.sh"
-        "$<TARGET_FILE_DIR:HarmonicTransfer>" "${CMAKE_BINARY_DIR}/Testing/Temporary/gui_state" gui_load_state.py)
-    set_tests_properties(gui.paraview_app gui.demo_state PROPERTIES LABELS gui TIMEOUT 400 RESOURCE_LOCK xserver)
+    # The user's journeys in the real application (Testing/GUI, docs/user-guide.md); the
+    # screenshots stay in Testing/Temporary/gui_<journey>.
+    foreach (journey parameterize morph transfer progress)
+      add_test(NAME gui.${journey}
+        COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/GUI/run_gui_test.sh"
+          "$<TARGET_FILE_DIR:HarmonicTransfer>" "${CMAKE_BINARY_DIR}/Testing/Temporary/gui_${journey}"
+          journey_${journey}.py)
+      set_tests_properties(gui.${journey} PROPERTIES LABELS gui TIMEOUT 400 RESOURCE_LOCK xserver)
+    endforeach ()
   endif ()
 elseif (HT_BUILD_PLUGIN)
   message(WARNING "pvpython or xvfb-run not found: the Python tests are not added")

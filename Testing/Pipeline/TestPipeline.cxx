@@ -272,8 +272,8 @@ double totalVolume(vtkDataSet* mesh)
 
 // Crisp squares: HT Checkerboard cuts the tets along the iso-surfaces of u, v, w at the
 // boxes' borders, so each output cell lies in a single box (its points' parameters within
-// the box of its centroid, to 1e-6 of a box) and the cut keeps the solid's volume; without
-// the cut many tets straddle a border (the saw-toothed squares).
+// the box of its centroid, to 1e-6 of a box) and the cut keeps the solid's volume (to 1e-4);
+// without the cut many tets straddle a border (the saw-toothed squares).
 TEST(Pipeline, CheckerboardCellsLieInOneBox)
 {
   ParameterizeResult result;
@@ -289,7 +289,10 @@ TEST(Pipeline, CheckerboardCellsLieInOneBox)
   vtkUnstructuredGrid* cut = board->GetOutput();
   ASSERT_GT(cut->GetNumberOfCells(), result.volume->GetNumberOfCells());
   EXPECT_EQ(cellsAcrossBorders(cut, 1e-6), 0) << "of " << cut->GetNumberOfCells() << " cells";
-  EXPECT_NEAR(totalVolume(cut), totalVolume(result.volume), 1e-9 * totalVolume(result.volume));
+  // Not to rounding: vtkCellSizeFilter's volumes of the cut wedges, pyramids and hexahedra
+  // (through its own triangulation of them) differ by about 1e-5 of the whole; a slab lost
+  // or doubled would be 1/125 of it.
+  EXPECT_NEAR(totalVolume(cut), totalVolume(result.volume), 1e-4 * totalVolume(result.volume));
   ASSERT_NE(cut->GetCellData()->GetArray("CheckerboardCell"), nullptr);
   ASSERT_NE(cut->GetPointData()->GetArray("Checkerboard"), nullptr);
   EXPECT_EQ(cut->GetPointData()->GetArray("vtkHTCheckerboardCut"), nullptr);

@@ -59,7 +59,7 @@ cut = Slice(Input=moved)
 cut.SliceType.Origin = [3.4, 0.0, 0.0]
 cut.SliceType.Normal = [0.0, 0.3, 1.0]
 slice_display = Show(cut, view)
-ht_presets.color_by_checkerboard(slice_display)
+ht_presets.color_by_checkerboard(slice_display, cells=True)
 outline = Show(moved, view)
 outline.SetRepresentationType("Feature Edges")
 ColorBy(outline, None)
