@@ -59,6 +59,13 @@ class Journey:
             if when_shown and not hasattr(self, "_body_done"):
                 self._body_done = True
                 run_body()
+            if window_png and not hasattr(self, "_rendered"):
+                # Render the views in the window (the screenshots rendered them at their own
+                # sizes) and let Qt show them before the grab, at the next tick.
+                self._rendered = True
+                for view in simple.GetRenderViews():
+                    simple.Render(view)
+                return
             if window_png:
                 try:
                     self.check(grab_window(window_png), "the application's window never appeared on the display")
@@ -70,7 +77,8 @@ class Journey:
             os._exit(0)
 
         from paraview import simple
-        view = simple.GetActiveViewOrCreate("RenderView")
+        views = simple.GetRenderViews()
+        view = views[0] if views else simple.GetActiveViewOrCreate("RenderView")
         self._timer_observer = view.GetRenderWindow().GetInteractor().AddObserver("TimerEvent", tick)
         view.GetRenderWindow().GetInteractor().CreateRepeatingTimer(1000)
 

@@ -10,7 +10,7 @@ The loading follows pqLoadStateReaction::loadState of ParaView 5.11: a LoadState
 proxy, its DataDirectory preset to the state file's folder, PrepareToLoad, the proxy
 initialized; the Load State Options dialog, shown because the state has data files, edits
 this proxy's properties (set here by the same names and the text the dialog's combo box
-shows); the views are removed; Load(). Not driven: the file dialog and the options
+shows); the views are removed; Load(); the first view made active. Not driven: the file dialog and the options
 dialog's widgets themselves, and the GUI-only flags pqPVApplicationCore sets around Load()
 (clearViewsForLoadingState, setLoadingState)."""
 import os
@@ -43,6 +43,8 @@ def load_state_as_the_dialog_does(j, simple, state):
     options.DataDirectory = DATA
     simple.RemoveViewsAndLayouts()
     j.check(options.Load(), "LoadStateOptions.Load() failed")
+    if simple.GetRenderViews():  # the reaction's activateView(): the state saves no active view
+        simple.SetActiveView(simple.GetRenderViews()[0])
     readers = [proxy for proxy in simple.GetSources().values() if proxy.GetXMLName() == "XMLPolyDataReader"]
     found = [os.path.realpath(proxy.FileName[0]) for proxy in readers]
     j.check(len(readers) == 3 and all(path.startswith(os.path.realpath(DATA) + os.sep) and os.path.isfile(path)

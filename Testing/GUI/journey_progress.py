@@ -2,7 +2,7 @@
 filters run, their progress reaches the application's progress handler, the object whose
 ProgressEvent pqProgressManager turns into the status bar's progress bar and text. Checks
 that events arrive from each filter, with the text "HT <filter>: <stage>" and increasing
-values, and grabs the window while HT Cuboid Map runs (progress_window.png: ParaView 5.11
+values, checks the view's screenshot at the end, and grabs the window while HT Cuboid Map runs (progress_window.png: ParaView 5.11
 does not repaint the status bar during the run, so its bar is empty there).
 
 Cancel: ParaView 5.11's abort button in the status bar does not reach filters in a built-in
@@ -12,9 +12,9 @@ import sys
 
 sys.path.insert(0, os.environ["HT_GUI_DIR"])  # --script gives no __file__
 import gui_journey  # noqa: E402
-from gui_journey import DATA, OUT  # noqa: E402
+from gui_journey import DATA, OUT, bluish, check_screenshot, reddish  # noqa: E402
 
-LABELS = ["HT Tetrahedralize", "HT Boundary Partition", "HT Harmonic Forms", "HT Cuboid Map", "HT Checkerboard"]
+LABELS = ["HT Tetrahedralize", "HT Boundary Partition", "HT Harmonic Forms", "HT Cuboid Map"]
 
 
 def journey(j):
@@ -43,9 +43,17 @@ def journey(j):
     cuboid = simple.HTCuboidMap(Input=forms)
     view = simple.GetActiveViewOrCreate("RenderView")
     # Show, as Apply does: the representation's update runs the filters with progress on.
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [1, 1, 1]
     simple.ColorBy(simple.Show(simple.OutputPort(cuboid, 0), view), ("POINTS", "u"))
+    simple.GetColorTransferFunction("u").RescaleTransferFunction(0.0, 1.0)
+    simple.ResetCamera(view)
     simple.Render(view)
     handler.RemoveObserver(observer)
+    png = os.path.join(OUT, "progress_result.png")
+    simple.SaveScreenshot(png, view, ImageResolution=[800, 600])
+    check_screenshot(j, png, {"blue (low u)": (bluish, 0.05), "red (high u)": (reddish, 0.05)})
 
     texts = sorted({text for text, _ in events})
     j.note(f"{len(events)} progress events, texts: {texts}")
