@@ -2,8 +2,9 @@
 by run_gui_test.sh) share: the result file, the checks of a screenshot, a grab of the whole
 application window, and the plugin's menu category.
 
-A journey records failures with check(); finish() writes HT_GUI_RESULT: "ok" and the
-journey's notes, or the failures (paraview's exit status does not tell)."""
+A journey records failures with check() and figures with note(); Journey.run() writes
+HT_GUI_RESULT: "ok" and the notes, or the failures and the notes (paraview's exit status
+does not tell)."""
 import os
 import time
 import traceback
@@ -48,21 +49,21 @@ class Journey:
 
         if not when_shown:
             run_body()
-        ticks = []
+        state = {"ticks": 0, "body_run": not when_shown, "views_rendered": False}
 
         def tick(*_):
-            ticks.append(1)
-            if when_shown and len(ticks) == 1:
+            state["ticks"] += 1
+            if state["ticks"] == 1 and when_shown:
                 self.start = time.time()
-            if (window_png or when_shown) and not window_shown() and len(ticks) < 20:
+            if (window_png or when_shown) and not window_shown() and state["ticks"] < 20:
                 return  # not painted yet: wait for the next tick
-            if when_shown and not hasattr(self, "_body_done"):
-                self._body_done = True
+            if not state["body_run"]:
+                state["body_run"] = True
                 run_body()
-            if window_png and not hasattr(self, "_rendered"):
+            if window_png and not state["views_rendered"]:
                 # Render the views in the window (the screenshots rendered them at their own
                 # sizes) and let Qt show them before the grab, at the next tick.
-                self._rendered = True
+                state["views_rendered"] = True
                 for view in simple.GetRenderViews():
                     simple.Render(view)
                 return

@@ -1,8 +1,8 @@
 """pvpython: the visual checks a person would want, rendered under Xvfb.
 
 The blob is parameterized; the left half of the picture is a volume rendering of u on the
-solid, the right half a slice through the solid coloured by HT Checkerboard with the
-plugin's two-colour preset. The PNG must not be blank: enough non-background pixels, many
+solid, the right half a slice through the solid coloured by HT Checkerboard's cell parity
+CheckerboardCell (the cells cut at the box borders) with the plugin's two-colour preset. The PNG must not be blank: enough non-background pixels, many
 distinct colours (the volume rendering), and both checkerboard colours in quantity with
 sharp borders between them (the slice)."""
 import os
