@@ -8,6 +8,11 @@ install(EXPORT HarmonicTransferTargets
   FILE HarmonicTransferTargets.cmake
   DESTINATION "${HT_INSTALL_CMAKEDIR}"
   COMPONENT development)
+# The build tree's copy: vtk_module_build exports HarmonicTransfer::Filters from the build
+# tree too, and CMake wants every target it links (the core) in an export of the build tree.
+export(EXPORT HarmonicTransferTargets
+  NAMESPACE HarmonicTransfer::
+  FILE "${CMAKE_BINARY_DIR}/${HT_INSTALL_CMAKEDIR}/HarmonicTransferTargets.cmake")
 configure_package_config_file(
   "${CMAKE_CURRENT_LIST_DIR}/HarmonicTransferConfig.cmake.in"
   "${CMAKE_BINARY_DIR}/cmake/HarmonicTransferConfig.cmake"

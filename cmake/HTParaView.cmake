@@ -9,9 +9,16 @@ vtk_module_scan(
   REQUEST_MODULES HarmonicTransfer::Filters
   PROVIDES_MODULES ht_modules
   ENABLE_TESTS OFF)
+# Installed with its headers beside the core's and exported as HarmonicTransfer::Filters
+# (HarmonicTransfer-targets.cmake, read by find_package(HarmonicTransfer COMPONENTS Filters)).
 vtk_module_build(
   MODULES ${ht_modules}
-  INSTALL_HEADERS OFF
+  INSTALL_HEADERS ON
+  HEADERS_DESTINATION "${HT_INSTALL_INCLUDEDIR}"
+  HEADERS_COMPONENT development
+  INSTALL_EXPORT HarmonicTransferFilters
+  TARGET_NAMESPACE HarmonicTransfer
+  CMAKE_DESTINATION "${HT_INSTALL_CMAKEDIR}"
   PACKAGE HarmonicTransfer)
 
 # HT_BUILD_PLUGIN=OFF leaves out the Python wrapping and the plugin (and their tests):

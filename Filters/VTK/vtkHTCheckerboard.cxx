@@ -103,10 +103,8 @@ vtkSmartPointer<vtkUnstructuredGrid> cutAlong(
   cut->GetPointData()->RemoveArray(kCutArray);
   return cut;
 }
-}
 
-namespace
-{
+// Makes active in `to` the arrays of the same names as the active ones of `from`.
 void restoreActiveArrays(vtkDataSetAttributes* from, vtkDataSetAttributes* to)
 {
   for (int attribute = 0; attribute < vtkDataSetAttributes::NUM_ATTRIBUTES; ++attribute)

@@ -1,7 +1,7 @@
 # install.tree: `cmake --install` of this build into a temporary prefix, which is then
 # moved; from the moved tree alone, pvpython loads the plugin and imports the Python
-# package, the CLI parameterizes Data/blob.vtp, and a C++ program built with
-# find_package(HarmonicTransfer) runs.
+# package, the CLI parameterizes Data/blob.vtp, and two C++ programs built with
+# find_package(HarmonicTransfer COMPONENTS Filters) run (Testing/Install/consumer).
 find_program(HT_PVPYTHON pvpython)
 if (HT_BUILD_PLUGIN AND HT_PVPYTHON)
   add_test(NAME install.tree

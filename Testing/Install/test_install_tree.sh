@@ -77,7 +77,7 @@ for file in volume.vtu cuboid.vtu patches.vtp report.json; do
   [ -s "$work/cli/$file" ] || fail "the CLI wrote no $file"
 done
 
-step "a C++ program with find_package(HarmonicTransfer)"
+step "C++ programs with find_package(HarmonicTransfer COMPONENTS Filters)"
 "$HT_CMAKE" -S "$here/consumer" -B "$work/consumer" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_COMPILER="$HT_CXX" -DCMAKE_PREFIX_PATH="$prefix" >"$work/consumer.log" 2>&1 ||
   { tail -n 30 "$work/consumer.log"; fail "configuring the consumer"; }
@@ -85,6 +85,8 @@ step "a C++ program with find_package(HarmonicTransfer)"
   { tail -n 30 "$work/consumer.log"; fail "building the consumer"; }
 check_resolved "$work/consumer/consumer"
 "$work/consumer/consumer" || fail "the consumer's checks"
+check_resolved "$work/consumer/consumer_filters"
+"$work/consumer/consumer_filters" || fail "the Filters consumer's checks"
 
 step "done"
 echo "install.tree ok: $prefix"
