@@ -5,6 +5,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 packages=(cmake g++ make paraview paraview-dev python3-paraview libeigen3-dev libtet1.5-dev
   libsuitesparse-dev libopenblas-dev libgtest-dev xvfb xauth mpi-default-dev
+  python3-pil # the GUI tests grab the window (Testing/GUI/gui_journey.py)
   libdouble-conversion-dev liblz4-dev libutfcpp-dev
   libhypre-dev libcgal-dev libgmp-dev libmpfr-dev # AMG solver; self-intersection repair
   clang libclang-rt-14-dev) # clang + libFuzzer: the sanitizer and fuzz run of scripts/test.sh

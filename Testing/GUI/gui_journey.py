@@ -51,7 +51,20 @@ class Journey:
             run_body()
         state = {"ticks": 0, "body_run": not when_shown, "views_rendered": False}
 
+        def write_result_and_quit():
+            with open(os.environ["HT_GUI_RESULT"], "w") as result:
+                lines = (["ok"] if not self.failures else self.failures + ["notes:"]) + self.notes
+                result.write("\n".join(lines) + "\n")
+            os._exit(0)
+
         def tick(*_):
+            try:
+                step()
+            except Exception:  # a failure here must still end the application
+                self.failures.append(traceback.format_exc())
+                write_result_and_quit()
+
+        def step():
             state["ticks"] += 1
             if state["ticks"] == 1 and when_shown:
                 self.start = time.time()
@@ -68,14 +81,8 @@ class Journey:
                     simple.Render(view)
                 return
             if window_png:
-                try:
-                    self.check(grab_window(window_png), "the application's window never appeared on the display")
-                except Exception:
-                    self.failures.append(traceback.format_exc())
-            with open(os.environ["HT_GUI_RESULT"], "w") as result:
-                lines = (["ok"] if not self.failures else self.failures + ["notes:"]) + self.notes
-                result.write("\n".join(lines) + "\n")
-            os._exit(0)
+                self.check(grab_window(window_png), "the application's window never appeared on the display")
+            write_result_and_quit()
 
         from paraview import simple
         views = simple.GetRenderViews()
