@@ -157,8 +157,8 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
     // Where no positions of these vertices untangle a tet, the connectivity changes:
     // topological flips valid in both spaces (TetFlips.h), then the optimization again
     // on the flipped mesh (same vertices, same boundary).
-    // Rounds go on while each leaves fewer non-positive tets than the one before (at most
-    // flipRounds): a fixed count would be a count tuned to the meshes it was measured on.
+    // Rounds go on while each leaves fewer non-positive tets than the one before, at most
+    // flipRounds.
     for (int round = 0, previous = std::numeric_limits<int>::max();
          round < options.flipRounds && report.optimization.nonPositiveAfter > 0 &&
          report.optimization.nonPositiveAfter < previous && !report.optimization.timedOut;

@@ -26,8 +26,9 @@ struct BijectivityOptions
   // Topological flips valid in both spaces where the optimization leaves tets inverted,
   // each round followed by the optimization again, as long as each round leaves fewer
   // non-positive tets than the one before, at most flipRounds rounds; 0 keeps the mesh.
+  // (More rounds did not untangle max-planck twisted's last tet and cost fandisk minutes.)
   FlipOptions flips;
-  int flipRounds = 10;
+  int flipRounds = 2;
   // Refuse, before anything is optimized, a mesh whose estimated peak memory with the
   // optimized map exceeds the memory available (MemoryEstimate.h).
   bool checkMemory = true;
