@@ -9,5 +9,11 @@ foreach (test_source IN LISTS HT_CORE_TESTS)
   target_include_directories(${test_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(${test_name} PRIVATE
     HT_SHARED_DATA_DIR="${HT_SHARED_DATA_DIR}")
-  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+  # The map optimization on fandisk takes about 2 minutes on an idle 2-core machine and
+  # went past ctest's 600 s on one loaded with three other builds: its own bound.
+  set(test_timeout 600)
+  if (test_name STREQUAL "TestBijectivityRealMeshes")
+    set(test_timeout 1800)
+  endif ()
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core TIMEOUT ${test_timeout})
 endforeach ()
