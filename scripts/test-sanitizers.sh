@@ -47,8 +47,9 @@ status=0
 # Left out as well: the CLI's end-to-end runs that repeat the parameterization the core and
 # pipeline tests already run under the sanitizers (progress_line, bench_smoke, frame_given_*,
 # parameterize_bunny and the pipeline's bunny took 2-6 minutes each here, about 18 minutes of
-# the 31 of CI's run of 2026-12-20). They check formats and options, not memory.
-skip='armadillo|mannequin|[Ff]andisk|[Mm]ax.?[Pp]lanck|spot|Parameterizes/.bunny|parameterize_bunny|^Transfer[.]RealMesh|BijectivityRealMesh|bijectivity_repair|progress_line|bench_smoke|frame_given'
+# the 31 of CI's run of 2026-12-20). They check formats and options, not memory. The hex
+# mesh's and the correspondence's bunny tests parameterize bunny with the optimized map.
+skip='armadillo|mannequin|[Ff]andisk|[Mm]ax.?[Pp]lanck|spot|Parameterizes/.bunny|parameterize_bunny|^Transfer[.]RealMesh|BijectivityRealMesh|bijectivity_repair|progress_line|bench_smoke|frame_given|HexMesh[.]Bunny|SharedMeshCopy'
 ctest --output-on-failure -j 2 --timeout 900 -E "$skip" || status=$?
 echo "test-sanitizers: tests ran in $(($(date +%s) - built)) s"
 if [ -n "$(ls -A "$reports")" ]; then

@@ -54,7 +54,11 @@ def journey(j):
     hexes = simple.HTHexMesh(Input=field, Dimensions=[7, 7, 7])
     hexes.UpdatePipeline()
     cells = hexes.GetDataInformation().GetNumberOfCells()
-    j.check(cells == 216, f"HT Hex Mesh made {cells} cells, 6 x 6 x 6 expected")
+    # 6 x 6 x 6 hexes inside and the padding layer, one hex on each of the 6 x 6 quads of
+    # the six faces (docs/decisions.md, section 30).
+    j.check(cells == 216 + 6 * 36, f"HT Hex Mesh made {cells} cells, 6 x 6 x 6 and a padding layer of 216 expected")
+    inverted = hexes.FieldData["InvertedHexahedra"].GetRange()[0] if "InvertedHexahedra" in hexes.FieldData.keys() else -1
+    j.check(inverted == 0, f"HT Hex Mesh has {inverted} inverted hexahedra")
     j.check("ScaledJacobian" in hexes.CellData.keys(), "HT Hex Mesh has no ScaledJacobian")
 
     view = simple.GetActiveViewOrCreate("RenderView")
