@@ -17,6 +17,7 @@ bool isSpace(char c)
 {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' || c == '\n';
 }
+}
 
 std::string_view nextToken(std::string_view line, size_t& pos)
 {
@@ -27,6 +28,10 @@ std::string_view nextToken(std::string_view line, size_t& pos)
     ++pos;
   return line.substr(start, pos - start);
 }
+
+namespace
+{
+
 
 std::string lowered(std::string_view text)
 {

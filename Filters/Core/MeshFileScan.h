@@ -13,6 +13,10 @@
 
 namespace ht
 {
+// The next whitespace-separated token of line from pos, pos advanced past it (empty at the
+// end): the scans' and parseObjText's one tokenizer.
+std::string_view nextToken(std::string_view line, size_t& pos);
+
 // A coordinate token of a text mesh file as a finite double. Returns "" or the defect:
 // "'abc' is not a number", "'1e999' overflows a double", "'nan' is not a finite number".
 // A leading '+' is taken; an underflow (1e-999) reads as 0.

@@ -12,22 +12,6 @@ namespace ht
 {
 namespace
 {
-bool isSpace(char c)
-{
-  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
-}
-
-// The next whitespace-separated token of [pos, end), advancing pos past it.
-std::string_view nextToken(std::string_view line, size_t& pos)
-{
-  while (pos < line.size() && isSpace(line[pos]))
-    ++pos;
-  const size_t start = pos;
-  while (pos < line.size() && !isSpace(line[pos]))
-    ++pos;
-  return line.substr(start, pos - start);
-}
-
 // The vertex index of one face corner ("i", "i/t", "i//n", "i/t/n"), 0-based, or the reason
 // it is none. Positive indices may refer to vertices further down the file (vtkOBJReader
 // takes them); negative ones count back from the vertices read so far.
