@@ -274,6 +274,7 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   distortion("distortion", "");
   distortion("distortion_harmonic", "Harmonic");
   json.value("optimization_iterations", (long long)field(f, "OptimizationIterations"));
+  json.value("boundary_optimization_iterations", (long long)field(f, "BoundaryOptimizationIterations"));
   json.value("optimization_timed_out", field(f, "OptimizationTimedOut") != 0);
   json.value("outside_cuboid_before_repair", (long long)field(f, "OutsideBeforeRepair"));
   json.value("outside_cuboid", (long long)field(f, "OutsideCuboid"));
@@ -366,6 +367,7 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("integrate", field(f, "IntegrateSeconds"));
   json.value("repair", field(f, "RepairSeconds"));
   json.value("repair_boundary", field(f, "RepairBoundarySeconds"));
+  json.value("repair_boundary_optimize", field(f, "RepairBoundaryOptimizeSeconds"));
   json.value("repair_follow", field(f, "RepairFollowSeconds"));
   json.value("repair_flips", field(f, "RepairFlipSeconds"));
   json.value("repair_optimize", field(f, "OptimizationSeconds"));

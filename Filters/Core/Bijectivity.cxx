@@ -40,6 +40,11 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   const auto since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
+  const auto stage = [&](double from, double to) {
+    return ProgressCallback([&progress, from, to](double fraction, const char* name) {
+      return reportProgress(progress, from + (to - from) * fraction, name);
+    });
+  };
   // The figures of a map, before or after.
   const auto record = [&](const MapQuality& q, const Points& map, int& inverted, int& flat,
                         double& meanMips, double& maxMips, double& minJacobian, int& outside) {
@@ -62,6 +67,32 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   report.boundarySeconds = since(stageStart);
   if (!ok)
     return ok;
+  const BoundarySurface boundary = extractBoundary(mesh);
+  const Triangles& triangles = boundary.surface.triangles;
+  std::vector<int> patchOfTriangle(size_t(triangles.rows()), -1);
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    const unsigned common =
+      masks[size_t(triangles(f, 0))] & masks[size_t(triangles(f, 1))] & masks[size_t(triangles(f, 2))];
+    for (int p = 0; p < PatchCount; ++p)
+      if (common == (1u << p))
+        patchOfTriangle[size_t(f)] = p;
+  }
+  // The boundary's own map is optimized on the faces before the interior follows it: the
+  // embedding leaves triangles of relative area 1e-8 (convex-combination maps squeeze),
+  // whose barrier would otherwise rule the solid's first Newton steps.
+  if (options.optimizeBoundaryFirst && report.boundary.foldedAfter == 0)
+  {
+    MapOptimizationOptions surfaceOnly = options.optimization;
+    surfaceOnly.surfaceOnly = true;
+    surfaceOnly.timeLimitSeconds = 0;
+    stageStart = std::chrono::steady_clock::now();
+    ok = optimizeMap(mesh, masks, scales, triangles, patchOfTriangle, x, report.boundaryOptimization,
+      surfaceOnly, stage(0.05, 0.1));
+    report.boundaryOptimizationSeconds = since(stageStart);
+    if (!ok)
+      return ok;
+  }
   stageStart = std::chrono::steady_clock::now();
   if (!reportProgress(progress, 0.1, "bijectivity: interior"))
     return Status::failure("cancelled");
@@ -69,7 +100,7 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   // extended harmonically (the cotangent stiffness, boundary held), is added to the
   // interior. The harmonic map satisfies K x = 0 on interior rows, so this is the
   // Dirichlet solve for the new boundary.
-  if (report.boundary.movedVertices > 0 && options.followBoundary)
+  if ((report.boundary.movedVertices > 0 || report.boundaryOptimization.iterations > 0) && options.followBoundary)
   {
     const SparseMatrix K = cotangentStiffness(mesh, computeTetGeometry(mesh));
     std::vector<char> fixed(masks.size());
@@ -88,16 +119,13 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   }
 
   report.followSeconds = since(stageStart);
-  const auto stage = [&](double from, double to) {
-    return ProgressCallback([&progress, from, to](double fraction, const char* name) {
-      return reportProgress(progress, from + (to - from) * fraction, name);
-    });
-  };
   const Tets originalTets = mesh.tets;
   // The optimization keeps a boundary that is one to one onto the cuboid's faces; where the
   // embedding could not make it so, there is nothing it may start from: the map is
   // measured as it is and the reason given (not a failure: the caller gets the map and
-  // its figures, bijective false).
+  // its figures, bijective false). (Starting the untangling from the folded boundary,
+  // regularized, was tried on the dumbbell: 165 steps, up to 5,804 triangles folded at
+  // once, none of it kept.)
   if (report.boundary.foldedAfter > 0)
     report.note = std::to_string(report.boundary.foldedAfter) +
       " boundary triangles stay folded in their cuboid faces after the boundary embedding; "
@@ -105,17 +133,6 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   else
   {
     // One foldover-free optimization of the whole map, boundary sliding (MapOptimization.h).
-    const BoundarySurface boundary = extractBoundary(mesh);
-    const Triangles& triangles = boundary.surface.triangles;
-    std::vector<int> patchOfTriangle(size_t(triangles.rows()), -1);
-    for (Eigen::Index f = 0; f < triangles.rows(); ++f)
-    {
-      const unsigned common =
-        masks[size_t(triangles(f, 0))] & masks[size_t(triangles(f, 1))] & masks[size_t(triangles(f, 2))];
-      for (int p = 0; p < PatchCount; ++p)
-        if (common == (1u << p))
-          patchOfTriangle[size_t(f)] = p;
-    }
     // The polish of a map that stays tangled comes last, after the flips.
     MapOptimizationOptions untangling = options.optimization;
     untangling.polishTangled = false;
@@ -192,9 +209,10 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   report.boundary.foldedAfter = countFoldedBoundaryTriangles(mesh, masks, x);
   // Kept only when it is better: fewer inverted tets plus vertices outside the cuboid.
   const MapQuality repaired = measureMapQuality(mesh, x, &masks);
-  const int badBefore = report.invertedBefore + report.flatBefore + report.outsideBefore;
+  const int foldedInput = countFoldedBoundaryTriangles(mesh, masks, parameter);
+  const int badBefore = report.invertedBefore + report.flatBefore + report.outsideBefore + foldedInput;
   const int badAfter = repaired.inverted + repaired.flatImage - repaired.flatByConstruction +
-    repaired.numericallyFlat + countOutsideCuboid(x, scales);
+    repaired.numericallyFlat + countOutsideCuboid(x, scales) + report.boundary.foldedAfter;
   report.kept = badAfter < badBefore ||
     (badAfter == badBefore && report.optimization.energyAfter < report.optimization.energyBefore);
   if (report.kept)
@@ -206,7 +224,10 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   record(report.qualityAfter, parameter,
     report.invertedAfter, report.flatAfter, report.meanMipsAfter, report.maxMipsAfter,
     report.minJacobianAfter, report.outsideAfter);
-  report.bijective = report.invertedAfter == 0 && report.flatAfter == 0 && report.outsideAfter == 0;
+  if (!report.kept)
+    report.boundary.foldedAfter = foldedInput;
+  report.bijective = report.invertedAfter == 0 && report.flatAfter == 0 && report.outsideAfter == 0 &&
+    report.boundary.foldedAfter == 0;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   reportProgress(progress, 1.0, "bijectivity: done");
   return Status::success();

@@ -1,6 +1,8 @@
 // The repair of the cuboid map (docs/decisions.md, sections 17 and 25):
 //   1. the boundary is made one to one onto the cuboid's surface (BoundaryEmbedding.h):
 //      borders monotone along the cuboid edges, each patch one to one onto its face;
+//      1b. the boundary's own map is optimized there, alone (MapOptimization.h,
+//      surfaceOnly: its triangles' barrier energy, borders sliding along the edges);
 //   2. the interior follows the boundary's changes harmonically;
 //   3. the whole map is optimized by a foldover-free energy, boundary vertices sliding in
 //      their faces (MapOptimization.h): folds and squeeze go together;
@@ -22,6 +24,9 @@ namespace ht
 struct BijectivityOptions
 {
   bool followBoundary = true; // move the interior with the boundary's changes (harmonically)
+  // Optimize the boundary's map alone on the cuboid's faces (MapOptimizationOptions::
+  // surfaceOnly) after the embedding, before the interior follows (step 1b).
+  bool optimizeBoundaryFirst = true;
   MapOptimizationOptions optimization;
   // Topological flips valid in both spaces where the optimization leaves tets inverted,
   // each round followed by the optimization again, as long as each round leaves fewer
@@ -37,6 +42,8 @@ struct BijectivityOptions
 struct BijectivityReport
 {
   BoundaryEmbeddingReport boundary;
+  MapOptimizationReport boundaryOptimization; // step 1b (surfaceOnly); iterations 0 when off
+  double boundaryOptimizationSeconds = 0;
   MapOptimizationReport optimization; // all rounds: iterations summed, the last "after"
   double boundarySeconds = 0; // step 1
   double followSeconds = 0;   // step 2 (three solves)
@@ -53,7 +60,7 @@ struct BijectivityReport
   // The repaired map replaced the input: it had fewer inverted, flat and outside, or as
   // many and a lower optimization energy.
   bool kept = false;
-  bool bijective = false; // invertedAfter == 0 && flatAfter == 0 && outsideAfter == 0
+  bool bijective = false; // invertedAfter == 0 && flatAfter == 0 && outsideAfter == 0 && boundary.foldedAfter == 0
   std::string note;       // why the map could not be optimized (empty when it was)
   double seconds = 0;
 };

@@ -292,8 +292,10 @@ class Optimizer
 {
 public:
   // holdBoundary: every boundary vertex (mask != 0) fixed, not only its face coordinates.
+  // surfaceOnly: no tets in the energy and the interior vertices fixed (the boundary's own
+  // map on the cuboid's faces, its triangles the only terms).
   Optimizer(const TetMesh& mesh, const std::vector<unsigned char>& masks, const Eigen::Vector3d& scales,
-    const MapOptimizationOptions& options, bool holdBoundary)
+    const MapOptimizationOptions& options, bool holdBoundary, bool surfaceOnly = false)
     : mesh_(mesh), options_(options), n_(mesh.points.rows())
   {
     const Eigen::Index T = mesh.tets.rows();
@@ -311,6 +313,8 @@ public:
     const double scale = std::cbrt(scales.prod() / sourceVolume);
     for (Eigen::Index t = 0; t < T; ++t)
     {
+      if (surfaceOnly)
+        continue;
       if (!(volumes[size_t(t)] > 0) || flatKind(&mesh.tets(t, 0), masks) != FlatKind::None)
       {
         ++excluded_;
@@ -333,7 +337,8 @@ public:
     dof_.assign(size_t(3 * n_), -1);
     for (Eigen::Index i = 0; i < n_; ++i)
       for (int k = 0; k < 3; ++k)
-        if (!((masks[size_t(i)] >> (2 * k)) & 3u) && !(holdBoundary && masks[size_t(i)]))
+        if (!((masks[size_t(i)] >> (2 * k)) & 3u) && !(holdBoundary && masks[size_t(i)]) &&
+          !(surfaceOnly && !masks[size_t(i)]))
           dof_[size_t(3 * i + k)] = freeCount_++;
   }
 
@@ -385,6 +390,7 @@ public:
 
   int freeCount() const { return freeCount_; }
   int termCount() const { return int(terms_.size()); }
+  int triangleCount() const { return int(triangles_.size()); }
   int excludedCount() const { return excluded_; }
 
   // For the trace: the tet of least det J, its vertices' patch masks and free coordinates.
@@ -458,6 +464,12 @@ public:
       for (int a = 0; a < 4; ++a)
         for (int b = 0; b < 4; ++b)
           neighbours[size_t(t.v[a])].push_back(t.v[b]);
+    // Without tets (surfaceOnly) the triangles make the pattern.
+    if (terms_.empty())
+      for (const TriangleTerm& t : triangles_)
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b)
+            neighbours[size_t(t.v[a])].push_back(t.v[b]);
     std::vector<Eigen::Index> columnStart(size_t(freeCount_) + 1, 0);
     std::vector<int> rows;
     for (Eigen::Index i = 0; i < n_; ++i)
@@ -509,7 +521,7 @@ public:
           }
       }
     });
-    // A boundary triangle's edges are tet edges: its entries are in the pattern already.
+    // A boundary triangle's edges are tet edges (or, without tets, the pattern's own).
     trianglePositions_.assign(triangles_.size() * 21, -1);
     for (size_t f = 0; f < triangles_.size(); ++f)
     {
@@ -784,7 +796,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
   };
   const auto run = [&](Optimizer& optimizer, int allowedNonPositive, bool untangleOnly, double from,
                      double to) -> Status {
-    if (optimizer.freeCount() == 0 || optimizer.termCount() == 0)
+    if (optimizer.freeCount() == 0 || optimizer.termCount() + optimizer.triangleCount() == 0)
       return Status::success();
     auto setupStart = std::chrono::steady_clock::now();
     optimizer.buildPattern();
@@ -992,6 +1004,29 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
     }
     return Status::success();
   };
+  if (options.surfaceOnly)
+  {
+    // The boundary's map alone: its triangles' barrier energy (eps = 0) from the one-to-one
+    // start, the interior where it is; the line search keeps every triangle positive.
+    Optimizer surface(mesh, masks, scales, options, false, true);
+    surface.setTriangles(mesh.points, boundaryTriangles, patchOfTriangle, scales, 1.0);
+    report.tets = 0;
+    report.freeVariables = surface.freeCount();
+    report.energyBefore = surface.energy(x, 0.0);
+    eps = 0;
+    const Status ok = run(surface, -1, false, 0.0, 1.0);
+    if (!ok)
+      return ok;
+    report.energyAfter = surface.energy(x, 0.0);
+    report.nonPositiveAfter = report.nonPositiveBefore;
+    report.minJacobianAfter = report.minJacobianBefore;
+    parameter = x;
+    report.seconds = secondsSince(start);
+    if (std::getenv("HT_OPTIMIZE_TRACE"))
+      std::fprintf(stderr, "boundary alone: %d steps, energy %g -> %g, %.2f s\n", report.iterations,
+        report.energyBefore, report.energyAfter, report.seconds);
+    return Status::success();
+  }
   if (report.iterationsToUntangle < 0 && options.holdBoundaryFirst)
   {
     Optimizer held(mesh, masks, scales, options, true);

@@ -86,6 +86,12 @@ struct MapOptimizationOptions
   // with them allowed). Off, the map is returned as (2) left it: the caller flips first.
   bool polishTangled = true;
   bool holdBoundaryFirst = false;// phase (1); off: the boundary slides from the start
+  // Optimize only the boundary's map on the cuboid's faces: its triangles' barrier energy
+  // (the d = 2 energy at eps = 0, weight 1), the interior vertices held and no tet in the
+  // energy; from a one-to-one boundary, to its optimum (phase (2) alone). The stage before
+  // the solid's optimization (Bijectivity.h); report.tets is 0 and the tets' figures are
+  // the input's.
+  bool surfaceOnly = false;
   // Seconds the optimization may take (0: no limit). No Newton step starts after it: the
   // map is returned as the last step left it (report.timedOut), with every promise of
   // optimizeMap kept, so a batch job gets the best map it had time for.

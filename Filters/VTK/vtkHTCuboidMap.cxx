@@ -221,6 +221,9 @@ int vtkHTCuboidMap::RequestData(
   vtkHTCoreAdapter::setField(fields, "RepairSeconds", repair.seconds);
   // Where the repair's time went (Bijectivity.h: steps 1 to 4).
   vtkHTCoreAdapter::setField(fields, "RepairBoundarySeconds", repair.boundarySeconds);
+  vtkHTCoreAdapter::setField(fields, "RepairBoundaryOptimizeSeconds", repair.boundaryOptimizationSeconds);
+  vtkHTCoreAdapter::setField(
+    fields, "BoundaryOptimizationIterations", double(repair.boundaryOptimization.iterations));
   vtkHTCoreAdapter::setField(fields, "RepairFollowSeconds", repair.followSeconds);
   vtkHTCoreAdapter::setField(fields, "RepairFlipSeconds", repair.flipSeconds);
   vtkHTCoreAdapter::setField(fields, "RepairIterations", double(repair.optimization.iterations));

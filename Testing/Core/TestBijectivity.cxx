@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 namespace
 {
 using ht::testing::cubeFaceMasks;
@@ -138,6 +140,46 @@ TEST(Bijectivity, RepairsBoundaryAndInteriorFolds)
   EXPECT_EQ(ht::countOutsideCuboid(c.parameter, c.scales), 0);
   EXPECT_EQ(offFace(c.masks, c.scales, c.parameter), 0);
   EXPECT_EQ(ht::countFoldedBoundaryTriangles(c.mesh, c.masks, c.parameter), 0);
+}
+
+TEST(Bijectivity, OptimizesASqueezedBoundaryFirstAndTheSolidInFewerSteps)
+{
+  // The map squeezed towards x = 0 (u = x^8), boundary and interior, and the interior
+  // folded: the side patches' triangles have areas down to 1e-7 of their own, as the
+  // boundary embedding leaves them on real meshes (bunny turned: 1e-8). With the boundary's
+  // map optimized alone first (the default), the solid's optimization starts from a
+  // boundary in shape; without it, its barrier rules the first Newton steps.
+  ht::TetMesh mesh = ht::testing::unitCubeTets(6);
+  const auto masks = cubeFaceMasks(mesh);
+  const Eigen::Vector3d scales(1.0, 1.2, 0.9);
+  ht::Points squeezed = mesh.points * scales.asDiagonal();
+  squeezed.col(0) = mesh.points.col(0).array().pow(8.0).matrix() * scales[0];
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> d(-0.3, 0.3);
+  for (Eigen::Index i = 0; i < squeezed.rows(); ++i)
+    if (masks[size_t(i)] == 0)
+      for (int k = 1; k < 3; ++k)
+        squeezed(i, k) += d(random) * scales[k];
+  ASSERT_GT(ht::measureMapQuality(mesh, squeezed).inverted, 20);
+  ASSERT_EQ(ht::countFoldedBoundaryTriangles(mesh, masks, squeezed), 0);
+  int steps[2] = {};
+  for (int first = 0; first < 2; ++first)
+  {
+    ht::TetMesh m = mesh;
+    ht::Points x = squeezed;
+    ht::BijectivityOptions options;
+    options.optimizeBoundaryFirst = first == 1;
+    ht::BijectivityReport report;
+    const ht::Status ok = ht::repairBijectivity(m, masks, scales, x, report, options);
+    ASSERT_TRUE(ok.ok) << ok.message;
+    EXPECT_TRUE(report.bijective) << "boundary first: " << first;
+    EXPECT_EQ(offFace(masks, scales, x), 0);
+    EXPECT_EQ(ht::countFoldedBoundaryTriangles(m, masks, x), 0);
+    EXPECT_EQ(report.boundaryOptimization.iterations > 0, first == 1);
+    steps[first] = report.optimization.iterations;
+  }
+  std::printf("the solid's Newton steps: %d from the embedding, %d after the boundary alone\n", steps[0], steps[1]);
+  EXPECT_LT(steps[1], steps[0]);
 }
 
 TEST(Bijectivity, PullsVerticesBackIntoTheCuboid)

@@ -10,6 +10,7 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 namespace
@@ -252,6 +253,63 @@ TEST(MapOptimization, UnsqueezesALayerAndSlidesTheBoundary)
   EXPECT_EQ(offFace(c.masks, c.scales, x), 0);
   EXPECT_EQ(ht::measureMapQuality(c.mesh, x).inverted, 0);
   EXPECT_LT((x - c.identity()).cwiseAbs().maxCoeff(), 1e-3);
+}
+
+// The least det J2 of the boundary triangles in their faces, against the source triangle
+// (its patch scaled to the face's area); like the optimizer's, up to the patch scale.
+double leastFaceArea(const Cube& c, const ht::Points& x)
+{
+  double least = std::numeric_limits<double>::infinity();
+  for (Eigen::Index f = 0; f < c.triangles.rows(); ++f)
+  {
+    const int axis = c.patches[size_t(f)] / 2;
+    const bool positive = c.patches[size_t(f)] % 2 == 0;
+    const int a = positive ? (axis + 1) % 3 : (axis + 2) % 3, b = positive ? (axis + 2) % 3 : (axis + 1) % 3;
+    const auto area = [&](const ht::Points& y) {
+      const Eigen::RowVector3d p = y.row(c.triangles(f, 0)), q = y.row(c.triangles(f, 1)), r = y.row(c.triangles(f, 2));
+      return (q[a] - p[a]) * (r[b] - p[b]) - (q[b] - p[b]) * (r[a] - p[a]);
+    };
+    least = std::min(least, area(x) / area(c.identity()));
+  }
+  return least;
+}
+
+// u = x^8 on the whole cube, the boundary with it: the side patches' triangles have areas
+// down to about 1e-7 of their own, as a convex-combination embedding leaves them.
+ht::Points squeezedCube(const Cube& c)
+{
+  ht::Points x = c.identity();
+  x.col(0) = c.mesh.points.col(0).array().pow(8.0).matrix() * c.scales[0];
+  return x;
+}
+
+TEST(MapOptimization, SurfaceOnlyOptimizesTheBoundaryAloneAndKeepsItOneToOne)
+{
+  Cube c;
+  const ht::Points x = squeezedCube(c);
+  ASSERT_LT(leastFaceArea(c, x), 1e-5);
+  ht::MapOptimizationOptions options;
+  options.surfaceOnly = true;
+  ht::Points y = x;
+  ht::MapOptimizationReport report;
+  const ht::Status ok = ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, y, report, options);
+  ASSERT_TRUE(ok.ok) << ok.message;
+  EXPECT_GT(report.iterations, 0);
+  EXPECT_LT(report.energyAfter, report.energyBefore);
+  EXPECT_EQ(report.tets, 0);
+  // The interior where it was, to the bit; the boundary one to one, unsqueezed, fixed
+  // coordinates exact.
+  for (Eigen::Index i = 0; i < x.rows(); ++i)
+    if (c.masks[size_t(i)] == 0)
+      EXPECT_TRUE(y.row(i) == x.row(i)) << "interior vertex " << i << " moved";
+  EXPECT_GT(leastFaceArea(c, y), 0.3);
+  EXPECT_EQ(offFace(c.masks, c.scales, y), 0);
+  // The boundary's optimum is the identity's boundary (each face a similarity of itself).
+  double largest = 0;
+  for (Eigen::Index i = 0; i < x.rows(); ++i)
+    if (c.masks[size_t(i)] != 0)
+      largest = std::max(largest, (y.row(i) - c.identity().row(i)).cwiseAbs().maxCoeff());
+  EXPECT_LT(largest, 1e-4);
 }
 
 TEST(MapOptimization, UntwistsTheInteriorAboutAnAxis)
