@@ -33,6 +33,24 @@ class Journey:
     def note(self, text):
         self.notes.append(text)
 
+    def write_result(self):
+        """Writes HT_GUI_RESULT: "ok" and the notes, or the failures, "notes:" and the notes."""
+        with open(os.environ["HT_GUI_RESULT"], "w") as result:
+            lines = (["ok"] if not self.failures else self.failures + ["notes:"]) + self.notes
+            result.write("\n".join(lines) + "\n")
+
+    def check_now(self, body, window_png=None):
+        """Runs body(self) at once, grabs the window into window_png and writes the result:
+        for the checks that an XML test (run_xml_test.sh) runs in the GUI's Python shell
+        after its clicks, while the application keeps playing the XML."""
+        try:
+            body(self)
+        except Exception:  # report anything, then let the test fail
+            self.failures.append(traceback.format_exc())
+        if window_png:
+            self.check(grab_window(window_png), "the application's window is not on the display")
+        self.write_result()
+
     def run(self, body, window_png=None, when_shown=False):
         """Runs body(self), catching what the GUI's Python raises; with when_shown, only once
         the application's window is on the display. The script then returns, the
@@ -52,9 +70,7 @@ class Journey:
         state = {"ticks": 0, "body_run": not when_shown, "views_rendered": False}
 
         def write_result_and_quit():
-            with open(os.environ["HT_GUI_RESULT"], "w") as result:
-                lines = (["ok"] if not self.failures else self.failures + ["notes:"]) + self.notes
-                result.write("\n".join(lines) + "\n")
+            self.write_result()
             os._exit(0)
 
         def tick(*_):
@@ -122,9 +138,11 @@ def near(colour, tolerance=40):
 
 def check_screenshot(journey, png, expected, min_drawn=0.05, min_colours=50, background=(255, 255, 255)):
     """Checks the screenshot png: at least min_drawn of it differs from the background, it has
-    min_colours distinct colours, and each colour class of expected ({name: (class,
+    min_colours distinct colours (background None: the top left pixel's colour), and each colour class of expected ({name: (class,
     min_fraction)}) covers min_fraction of the drawn pixels. Returns the pixels."""
     rgb = read_png(png)
+    if background is None:  # the view's own background: the colour of the top left pixel
+        background = rgb[0, 0]
     drawn = ~(rgb == background).all(axis=2)
     colours = len(numpy.unique(rgb[drawn].reshape(-1, 3), axis=0))
     name = os.path.basename(png)

@@ -138,6 +138,18 @@ if (HT_BUILD_PLUGIN AND HT_PVPYTHON AND HT_XVFB_RUN)
           journey_${journey}.py)
       set_tests_properties(gui.${journey} PROPERTIES LABELS gui TIMEOUT 400 RESOURCE_LOCK xserver)
     endforeach ()
+    # Journeys 1 and 2 clicked on the real widgets: QtTesting XML played by paraview
+    # --test-script (Testing/GUI/xml_*.xml, run_xml_test.sh), the views compared with the
+    # images in Testing/GUI/Baseline (threshold: vtkTesting's image error, 0 when run twice
+    # here, 94 with v chosen instead of u).
+    add_test(NAME gui.xml_parameterize
+      COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/GUI/run_xml_test.sh" "$<TARGET_FILE_DIR:HarmonicTransfer>"
+        "${CMAKE_BINARY_DIR}/Testing/Temporary/gui_xml_parameterize" xml_parameterize.xml xml_parameterize.png 10)
+    add_test(NAME gui.xml_morph
+      COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/GUI/run_xml_test.sh" "$<TARGET_FILE_DIR:HarmonicTransfer>"
+        "${CMAKE_BINARY_DIR}/Testing/Temporary/gui_xml_morph" xml_morph.xml - 10)
+    set_tests_properties(gui.xml_parameterize gui.xml_morph PROPERTIES
+      LABELS "gui;xml" TIMEOUT 200 RESOURCE_LOCK xserver)
   endif ()
 elseif (HT_BUILD_PLUGIN)
   message(WARNING "pvpython or xvfb-run not found: the Python tests are not added")
