@@ -2,8 +2,10 @@
 filters run, their progress reaches the application's progress handler, the object whose
 ProgressEvent pqProgressManager turns into the status bar's progress bar and text. Checks
 that events arrive from each filter, with the text "HT <filter>: <stage>" and increasing
-values, checks the view's screenshot at the end, and grabs the window while HT Cuboid Map runs (progress_window.png: ParaView 5.11
-does not repaint the status bar during the run, so its bar is empty there).
+values, checks the view's screenshot at the end, and grabs the window while HT Cuboid Map runs
+(progress_window.png). Run from this script (paraview --script), the status bar's bar stays
+empty in that grab, though the same events reach the handler; run from the Apply button, it
+shows the progress (xml_progress.xml, gui.xml_progress, which checks the grabs).
 
 Cancel: ParaView 5.11's abort button in the status bar does not reach filters in a built-in
 session (docs/troubleshooting.md); the filters do honour AbortExecute (TestProgress)."""
@@ -73,9 +75,8 @@ def journey(j):
                 f"no progress event with the text '{label}: <stage>' reached the progress handler")
     j.check(any(text.startswith("HT Cuboid Map") and 0 < value < 100 for text, value in events),
             "no intermediate progress of HT Cuboid Map")
-    # Not checked: the grab shows the status bar's progress bar empty. ParaView 5.11's
-    # pqProgressManager passes the progress to the bar but processes no events during a run
-    # (later versions do, in a built-in session), so the bar is only repainted afterwards.
+    # Not checked here: from this script the grab shows the status bar's progress bar empty
+    # (cause not pinned down); from the Apply button it is filled (gui.xml_progress checks it).
     j.note(f"window during HT Cuboid Map: {window if os.path.exists(window) else 'not grabbed'}")
 
 

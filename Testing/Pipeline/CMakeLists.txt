@@ -148,7 +148,12 @@ if (HT_BUILD_PLUGIN AND HT_PVPYTHON AND HT_XVFB_RUN)
     add_test(NAME gui.xml_morph
       COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/GUI/run_xml_test.sh" "$<TARGET_FILE_DIR:HarmonicTransfer>"
         "${CMAKE_BINARY_DIR}/Testing/Temporary/gui_xml_morph" xml_morph.xml - 10)
-    set_tests_properties(gui.xml_parameterize gui.xml_morph PROPERTIES
+    # Journey 4's progress: the status bar's progress bar grabbed while HT Cuboid Map runs
+    # from the Apply button.
+    add_test(NAME gui.xml_progress
+      COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/GUI/run_xml_test.sh" "$<TARGET_FILE_DIR:HarmonicTransfer>"
+        "${CMAKE_BINARY_DIR}/Testing/Temporary/gui_xml_progress" xml_progress.xml - 10)
+    set_tests_properties(gui.xml_parameterize gui.xml_morph gui.xml_progress PROPERTIES
       LABELS "gui;xml" TIMEOUT 200 RESOURCE_LOCK xserver)
   endif ()
 elseif (HT_BUILD_PLUGIN)
