@@ -3,6 +3,7 @@
 #include "vtkHTCoreAdapter.h"
 
 #include "vtkAppendFilter.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkAbstractArray.h"
@@ -11,19 +12,24 @@
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkGenericCell.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkTableBasedClipDataSet.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 vtkStandardNewMacro(vtkHTCheckerboard);
 
@@ -45,6 +51,100 @@ int parity(const double x[3], const double n[3])
 // The scalar the cuts follow (one parameter of UVW), removed from the output.
 constexpr const char* kCutArray = "vtkHTCheckerboardCut";
 const char* const kCutStages[3] = { "cut along u", "cut along v", "cut along w" };
+
+// Makes active in `to` the arrays of the same names as the active ones of `from`.
+void restoreActiveArrays(vtkDataSetAttributes* from, vtkDataSetAttributes* to)
+{
+  for (int attribute = 0; attribute < vtkDataSetAttributes::NUM_ATTRIBUTES; ++attribute)
+  {
+    vtkAbstractArray* active = from->GetAbstractAttribute(attribute);
+    if (active && active->GetName() && to->GetAbstractArray(active->GetName()))
+      to->SetActiveAttribute(active->GetName(), attribute);
+  }
+}
+
+// The hexahedra of mesh that straddle value of its cut scalar, each split into tetrahedra
+// (vtkHexahedron::Triangulate, on the hexahedron's own points), the other cells as they
+// are; mesh itself when no hexahedron straddles. vtkTableBasedClipDataSet's clip of a
+// hexahedron is not exact for the pieces the earlier cuts make (a wedge cut along a second
+// parameter becomes a hexahedron with faces on two cut planes, some of them degenerate): on
+// Data/blob.vtp's map with 8 boxes, the pieces of such hexahedra came out up to 8% of the
+// cell's volume off, 7e-5 of the whole in all, while the clip of tetrahedra, wedges and
+// pyramids keeps the volume to rounding. Planar-faced hexahedra split into tetrahedra lose
+// nothing, so the tetrahedra are clipped instead.
+vtkSmartPointer<vtkUnstructuredGrid> splitStraddlingHexahedra(vtkUnstructuredGrid* mesh, double value)
+{
+  vtkDataArray* scalar = mesh->GetPointData()->GetArray(kCutArray);
+  const vtkIdType cellCount = mesh->GetNumberOfCells();
+  std::vector<char> split(cellCount, 0);
+  vtkIdType splitCount = 0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < cellCount; ++c)
+  {
+    if (mesh->GetCellType(c) != VTK_HEXAHEDRON)
+      continue;
+    mesh->GetCellPoints(c, ids);
+    bool below = false, above = false;
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      const double x = scalar->GetComponent(ids->GetId(k), 0);
+      below = below || x < value;
+      above = above || x > value;
+    }
+    split[c] = below && above;
+    splitCount += split[c];
+  }
+  if (splitCount == 0)
+    return mesh;
+  // The new cells, and for each the cell of mesh it comes from (for the cell data).
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateEstimate(cellCount + 5 * splitCount, 4);
+  vtkNew<vtkUnsignedCharArray> types;
+  types->Allocate(cellCount + 5 * splitCount);
+  vtkNew<vtkIdList> source;
+  source->Allocate(cellCount + 5 * splitCount);
+  vtkNew<vtkGenericCell> cell;
+  vtkNew<vtkIdList> tetIds;
+  vtkNew<vtkPoints> tetPoints;
+  for (vtkIdType c = 0; c < cellCount; ++c)
+  {
+    if (!split[c])
+    {
+      mesh->GetCellPoints(c, ids);
+      cells->InsertNextCell(ids);
+      types->InsertNextValue(static_cast<unsigned char>(mesh->GetCellType(c)));
+      source->InsertNextId(c);
+      continue;
+    }
+    mesh->GetCell(c, cell);
+    cell->Triangulate(0, tetIds, tetPoints); // tetIds: the mesh's point ids, 4 per tetrahedron
+    for (vtkIdType t = 0; t + 3 < tetIds->GetNumberOfIds(); t += 4)
+    {
+      const vtkIdType tet[4] = { tetIds->GetId(t), tetIds->GetId(t + 1), tetIds->GetId(t + 2), tetIds->GetId(t + 3) };
+      cells->InsertNextCell(4, tet);
+      types->InsertNextValue(VTK_TETRA);
+      source->InsertNextId(c);
+    }
+  }
+  auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  out->SetPoints(mesh->GetPoints());
+  out->GetPointData()->ShallowCopy(mesh->GetPointData());
+  out->GetFieldData()->ShallowCopy(mesh->GetFieldData());
+  out->SetCells(types, cells);
+  vtkCellData* from = mesh->GetCellData();
+  for (int a = 0; a < from->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = from->GetAbstractArray(a);
+    vtkSmartPointer<vtkAbstractArray> copy = vtk::TakeSmartPointer(array->NewInstance());
+    copy->SetName(array->GetName());
+    copy->SetNumberOfComponents(array->GetNumberOfComponents());
+    copy->SetNumberOfTuples(source->GetNumberOfIds());
+    array->GetTuples(source, copy);
+    out->GetCellData()->AddArray(copy);
+  }
+  restoreActiveArrays(from, out->GetCellData());
+  return out;
+}
 
 // Cuts mesh along the planes x_axis = i / n (i = 1 .. boxes - 1) of the parameter array
 // UVW, slab by slab: each clip keeps the part above the border as the rest to cut and sets
@@ -85,6 +185,8 @@ vtkSmartPointer<vtkUnstructuredGrid> cutAlong(
       break; // all of the rest is below this border: it is the last slab
     if (range[0] >= border)
       continue; // all above
+    if (auto grid = vtkUnstructuredGrid::SafeDownCast(rest))
+      rest = splitStraddlingHexahedra(grid, border);
     vtkNew<vtkTableBasedClipDataSet> clip;
     clip->SetInputData(rest);
     clip->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, kCutArray);
@@ -104,16 +206,48 @@ vtkSmartPointer<vtkUnstructuredGrid> cutAlong(
   return cut;
 }
 
-// Makes active in `to` the arrays of the same names as the active ones of `from`.
-void restoreActiveArrays(vtkDataSetAttributes* from, vtkDataSetAttributes* to)
+// The point arrays of vtkIdType of `from` (SurfacePointId), which the clips do not
+// interpolate and so drop: carried to the points of `to` that lie on a point of `from`
+// (within tolerance: the cuts keep the points they do not make, and the slabs' merge moves
+// none farther), -1 at the points the cuts made.
+void carryIdArrays(vtkDataSet* from, vtkUnstructuredGrid* to, double tolerance)
 {
-  for (int attribute = 0; attribute < vtkDataSetAttributes::NUM_ATTRIBUTES; ++attribute)
+  std::vector<vtkIdTypeArray*> arrays;
+  for (int a = 0; a < from->GetPointData()->GetNumberOfArrays(); ++a)
   {
-    vtkAbstractArray* active = from->GetAbstractAttribute(attribute);
-    if (active && active->GetName() && to->GetAbstractArray(active->GetName()))
-      to->SetActiveAttribute(active->GetName(), attribute);
+    auto ids = vtkIdTypeArray::SafeDownCast(from->GetPointData()->GetAbstractArray(a));
+    if (ids && ids->GetName() && !to->GetPointData()->GetAbstractArray(ids->GetName()))
+      arrays.push_back(ids);
   }
+  if (arrays.empty() || to->GetNumberOfPoints() == 0)
+    return;
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(from);
+  locator->BuildLocator();
+  std::vector<vtkSmartPointer<vtkIdTypeArray>> carried;
+  for (vtkIdTypeArray* ids : arrays)
+  {
+    auto values = vtkSmartPointer<vtkIdTypeArray>::New();
+    values->SetName(ids->GetName());
+    values->SetNumberOfComponents(ids->GetNumberOfComponents());
+    values->SetNumberOfTuples(to->GetNumberOfPoints());
+    values->Fill(-1);
+    carried.push_back(values);
+  }
+  for (vtkIdType p = 0; p < to->GetNumberOfPoints(); ++p)
+  {
+    double x[3], distance2;
+    to->GetPoint(p, x);
+    const vtkIdType source = locator->FindClosestPointWithinRadius(tolerance, x, distance2);
+    if (source < 0)
+      continue;
+    for (size_t a = 0; a < arrays.size(); ++a)
+      carried[a]->SetTuple(p, source, arrays[a]);
+  }
+  for (auto& values : carried)
+    to->GetPointData()->AddArray(values);
 }
+
 }
 
 int vtkHTCheckerboard::FillInputPortInformation(int, vtkInformation* info)
@@ -158,6 +292,8 @@ int vtkHTCheckerboard::RequestData(
   copy->Update();
   vtkSmartPointer<vtkUnstructuredGrid> mesh = copy->GetOutput();
   if (this->CutAtBorders)
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> uncut = mesh;
     for (int axis = 0; axis < 3; ++axis)
     {
       mesh = cutAlong(this, mesh, axis, n[axis], 0.9 * axis / 3.0, 0.9 * (axis + 1) / 3.0);
@@ -167,6 +303,8 @@ int vtkHTCheckerboard::RequestData(
         return 0;
       }
     }
+    carryIdArrays(uncut, mesh, 1e-10 * std::max(uncut->GetLength(), 1e-300));
+  }
   output->ShallowCopy(mesh);
   output->GetFieldData()->PassData(input->GetFieldData());
   // The input's active arrays stay active (the cuts drop them), so that ParaView colours

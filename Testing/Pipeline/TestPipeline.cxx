@@ -5,6 +5,7 @@
 
 #include "vtkCellData.h"
 #include "vtkCellSizeFilter.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkDataArray.h"
 #include "vtkHTCheckerboard.h"
 #include "vtkHTTetrahedralize.h"
@@ -272,7 +273,8 @@ double totalVolume(vtkDataSet* mesh)
 
 // Crisp squares: HT Checkerboard cuts the tets along the iso-surfaces of u, v, w at the
 // boxes' borders, so each output cell lies in a single box (its points' parameters within
-// the box of its centroid, to 1e-6 of a box) and the cut keeps the solid's volume (to 1e-4);
+// the box of its centroid, to 1e-6 of a box), the cut keeps the solid's volume (to 1e-12)
+// and SurfacePointId;
 // without the cut many tets straddle a border (the saw-toothed squares).
 TEST(Pipeline, CheckerboardCellsLieInOneBox)
 {
@@ -289,10 +291,36 @@ TEST(Pipeline, CheckerboardCellsLieInOneBox)
   vtkUnstructuredGrid* cut = board->GetOutput();
   ASSERT_GT(cut->GetNumberOfCells(), result.volume->GetNumberOfCells());
   EXPECT_EQ(cellsAcrossBorders(cut, 1e-6), 0) << "of " << cut->GetNumberOfCells() << " cells";
-  // Not to rounding: vtkCellSizeFilter's volumes of the cut wedges, pyramids and hexahedra
-  // (through its own triangulation of them) differ by about 1e-5 of the whole; a slab lost
-  // or doubled would be 1/125 of it.
-  EXPECT_NEAR(totalVolume(cut), totalVolume(result.volume), 1e-4 * totalVolume(result.volume));
+  // To rounding: every piece of a tet cut by planes has planar faces, so vtkCellSizeFilter's
+  // volumes of the pieces add up to the tets' (before the straddling hexahedra were split
+  // into tets for the clip, 1.3e-5 of the whole was lost here; a slab lost or doubled would
+  // be 1/125 of it).
+  EXPECT_NEAR(totalVolume(cut), totalVolume(result.volume), 1e-12 * totalVolume(result.volume));
+  // SurfacePointId, which the clips drop, is carried: each input point keeps its id at its
+  // place in the output, the points the cuts made get -1.
+  vtkDataArray* inputIds = result.volume->GetPointData()->GetArray("SurfacePointId");
+  vtkDataArray* cutIds = cut->GetPointData()->GetArray("SurfacePointId");
+  ASSERT_NE(inputIds, nullptr);
+  ASSERT_NE(cutIds, nullptr) << "SurfacePointId did not survive the cut";
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(cut);
+  locator->BuildLocator();
+  vtkIdType surfaceIn = 0, surfaceOut = 0, moved = 0, wrong = 0;
+  for (vtkIdType p = 0; p < result.volume->GetNumberOfPoints(); ++p)
+  {
+    double x[3], y[3];
+    result.volume->GetPoint(p, x);
+    const vtkIdType q = locator->FindClosestPoint(x);
+    cut->GetPoint(q, y);
+    moved += vtkMath::Distance2BetweenPoints(x, y) > 0 ? 1 : 0;
+    wrong += cutIds->GetComponent(q, 0) != inputIds->GetComponent(p, 0) ? 1 : 0;
+    surfaceIn += inputIds->GetComponent(p, 0) >= 0 ? 1 : 0;
+  }
+  for (vtkIdType q = 0; q < cut->GetNumberOfPoints(); ++q)
+    surfaceOut += cutIds->GetComponent(q, 0) >= 0 ? 1 : 0;
+  EXPECT_EQ(moved, 0) << "input points not in the output";
+  EXPECT_EQ(wrong, 0) << "input points whose SurfacePointId differs in the output";
+  EXPECT_EQ(surfaceOut, surfaceIn) << "output points with a SurfacePointId";
   ASSERT_NE(cut->GetCellData()->GetArray("CheckerboardCell"), nullptr);
   ASSERT_NE(cut->GetPointData()->GetArray("Checkerboard"), nullptr);
   EXPECT_EQ(cut->GetPointData()->GetArray("vtkHTCheckerboardCut"), nullptr);
