@@ -65,13 +65,13 @@ void restoreActiveArrays(vtkDataSetAttributes* from, vtkDataSetAttributes* to)
 
 // The hexahedra of mesh that straddle value of its cut scalar, each split into tetrahedra
 // (vtkHexahedron::Triangulate, on the hexahedron's own points), the other cells as they
-// are; mesh itself when no hexahedron straddles. vtkTableBasedClipDataSet's clip of a
-// hexahedron is not exact for the pieces the earlier cuts make (a wedge cut along a second
-// parameter becomes a hexahedron with faces on two cut planes, some of them degenerate): on
-// Data/blob.vtp's map with 8 boxes, the pieces of such hexahedra came out up to 8% of the
-// cell's volume off, 7e-5 of the whole in all, while the clip of tetrahedra, wedges and
-// pyramids keeps the volume to rounding. Planar-faced hexahedra split into tetrahedra lose
-// nothing, so the tetrahedra are clipped instead.
+// are; mesh itself when no hexahedron straddles. vtkTableBasedClipDataSet's clip of the
+// hexahedra that the earlier cuts make (pieces of wedges cut along a second parameter) does
+// not keep their volume: on Data/blob.vtp's harmonic map with 8 boxes, the two sides of a
+// clipped hexahedron came out 5-8% of its volume off, 6e-5 of the whole in all
+// (vtkCellSizeFilter), while the clips of tetrahedra, wedges and pyramids keep the volume
+// to rounding. A hexahedron here has planar faces (it is a piece of a tet cut by planes),
+// so splitting it into tetrahedra loses nothing, and the tetrahedra are clipped instead.
 vtkSmartPointer<vtkUnstructuredGrid> splitStraddlingHexahedra(vtkUnstructuredGrid* mesh, double value)
 {
   vtkDataArray* scalar = mesh->GetPointData()->GetArray(kCutArray);
