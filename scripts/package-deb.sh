@@ -2,7 +2,8 @@
 # Makes the Debian package: configures build-deb/ for the prefix /usr (the plugin beside
 # Debian's ParaView plugins, the libraries in the multiarch folder, the Python package in
 # /usr/lib/python3/dist-packages), builds it without tests, runs cpack, and checks the
-# .deb unpacked into a temporary folder with the install.tree checks.
+# .deb unpacked into a temporary folder with the install.tree checks (Testing/Install/test_deb.sh,
+# also the ctest install.deb).
 #   bash scripts/package-deb.sh [build folder]    (HT_JOBS: parallel jobs, default nproc)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -20,15 +21,5 @@ deb="$(ls "$build"/harmonictransfer_*.deb)"
 dpkg-deb --info "$deb"
 
 # The checks of the install.tree test, on the package's files unpacked elsewhere.
-unpacked="$build/deb-check"
-rm -rf "$unpacked"
-mkdir -p "$unpacked/root"
-dpkg-deb -x "$deb" "$unpacked/root"
-multiarch="$(dpkg-architecture -qDEB_HOST_MULTIARCH)"
-plugin="$(cd "$unpacked/root/usr" && ls lib/"$multiarch"/paraview-*/plugins/HarmonicTransfer/HarmonicTransfer.so)"
-HT_CHECK_PREFIX="$unpacked/root/usr" HT_WORK_DIR="$unpacked/work" \
-  HT_PVPYTHON="$(command -v pvpython)" HT_CMAKE="$(command -v cmake)" HT_CXX="$(command -v c++)" \
-  HT_SURFACE="$root/Data/blob.vtp" HT_INSTALL_BINDIR=bin HT_INSTALL_PLUGIN="$plugin" \
-  HT_INSTALL_PYTHON=lib/python3/dist-packages \
-  bash "$root/Testing/Install/test_install_tree.sh"
+bash "$root/Testing/Install/test_deb.sh" "$deb" "$build/deb-check"
 echo "package-deb: $deb"
