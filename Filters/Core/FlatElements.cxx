@@ -144,6 +144,7 @@ struct Splitter
   std::vector<Face> triangles; // oriented boundary triangles
   std::vector<int> labels;
   std::vector<std::vector<int>> tetsOf, trianglesOf;
+  std::vector<VertexParents> parents; // of every vertex added, in order
   int nonPositive = 0;
 
   void buildIncidence()
@@ -180,6 +181,9 @@ struct Splitter
   int addVertex(std::initializer_list<int> from, unsigned char mask)
   {
     Eigen::Vector3d x = Eigen::Vector3d::Zero(), y = Eigen::Vector3d::Zero();
+    VertexParents p = { -1, -1, -1, -1 };
+    std::copy(from.begin(), from.end(), p.begin());
+    parents.push_back(p);
     for (int v : from)
     {
       x += points[size_t(v)];
@@ -521,7 +525,7 @@ Status splitFlatByConstruction(TetMesh& mesh, std::vector<unsigned char>& masks,
 
 Status refineTets(TetMesh& mesh, std::vector<unsigned char>& masks, Triangles& boundaryTriangles,
   std::vector<int>& patchOfTriangle, const std::vector<int>& tets, Points* parameter,
-  std::vector<int>* vertexIds, int* newVertices)
+  std::vector<int>* vertexIds, int* newVertices, std::vector<VertexParents>* parents)
 {
   const Status valid = validateInput(mesh, masks, boundaryTriangles, patchOfTriangle, vertexIds);
   if (!valid)
@@ -569,6 +573,8 @@ Status refineTets(TetMesh& mesh, std::vector<unsigned char>& masks, Triangles& b
     return ok;
   if (newVertices)
     *newVertices = int(s.points.size()) - int(mesh.points.rows());
+  if (parents)
+    *parents = s.parents;
   store(s, mesh, masks, boundaryTriangles, patchOfTriangle, vertexIds);
   if (parameter)
   {
@@ -577,5 +583,26 @@ Status refineTets(TetMesh& mesh, std::vector<unsigned char>& masks, Triangles& b
       parameter->row(Eigen::Index(i)) = s.image[i].transpose();
   }
   return Status::success();
+}
+
+Eigen::MatrixXd interpolateAtNewVertices(
+  const Eigen::MatrixXd& values, const std::vector<VertexParents>& parents)
+{
+  Eigen::MatrixXd result(values.rows() + Eigen::Index(parents.size()), values.cols());
+  result.topRows(values.rows()) = values;
+  for (size_t k = 0; k < parents.size(); ++k)
+  {
+    const Eigen::Index i = values.rows() + Eigen::Index(k);
+    int count = 0;
+    result.row(i).setZero();
+    for (int p : parents[k])
+      if (p >= 0)
+      {
+        result.row(i) += result.row(p);
+        ++count;
+      }
+    result.row(i) /= double(count);
+  }
+  return result;
 }
 }

@@ -25,10 +25,16 @@
 #include "Mesh.h"
 #include "Status.h"
 
+#include <array>
 #include <vector>
 
 namespace ht
 {
+// Where a vertex added by a split lies in the mesh before it: at the average of these
+// vertices (2: an edge's midpoint, 3: a face's centroid, 4: a tet's; unused entries -1).
+// They can be vertices added before it (always of smaller index).
+using VertexParents = std::array<int, 4>;
+
 enum class FlatKind : int
 {
   None = 0,
@@ -141,8 +147,17 @@ Status splitFlatByConstruction(TetMesh& mesh, std::vector<unsigned char>& masks,
 // patches. When parameter (#V by 3) is given, each new vertex gets the midpoint of its
 // edge's parameter positions, so the piecewise linear map is unchanged and gains freedom.
 // The other arguments and the renumbering are as for splitFlatByConstruction; newVertices
-// (optional) receives the number of vertices added.
+// (optional) receives the number of vertices added, parents (optional) where each lies
+// (one entry per new vertex, in order: edge midpoints, and the centroids of the splits of
+// kinds (c) to (e) that the midpoints can make, see splitFlatByConstruction).
 Status refineTets(TetMesh& mesh, std::vector<unsigned char>& masks, Triangles& boundaryTriangles,
   std::vector<int>& patchOfTriangle, const std::vector<int>& tets, Points* parameter = nullptr,
-  std::vector<int>* vertexIds = nullptr, int* newVertices = nullptr);
+  std::vector<int>* vertexIds = nullptr, int* newVertices = nullptr,
+  std::vector<VertexParents>* parents = nullptr);
+
+// Per-vertex values (#V rows, any columns) extended to the vertices a split added (parents:
+// one entry each, in order): each new row the average of its parents' rows. This is the
+// piecewise linear interpolation of the values on the mesh before the split.
+Eigen::MatrixXd interpolateAtNewVertices(
+  const Eigen::MatrixXd& values, const std::vector<VertexParents>& parents);
 }

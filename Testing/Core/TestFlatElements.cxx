@@ -300,13 +300,43 @@ TEST(FlatElements, RefinementKeepsThePiecewiseLinearMap)
   ht::Points parameter = (c.mesh.points * A.transpose()).rowwise() + b;
   const double volume = totalVolume(c.mesh);
   int added = 0;
+  const ht::Points sourceBefore = c.mesh.points, parameterBefore = parameter;
+  std::vector<int> ids(size_t(c.mesh.points.rows()));
+  for (size_t i = 0; i < ids.size(); ++i)
+    ids[i] = int(i) + 3;
+  std::vector<ht::VertexParents> parents;
   const ht::Status ok = ht::refineTets(c.mesh, c.masks, c.triangles, c.labels, { 0, 5, 17, 40 },
-    &parameter, nullptr, &added);
+    &parameter, &ids, &added, &parents);
   ASSERT_TRUE(ok.ok) << ok.message;
   EXPECT_GT(added, 6);
   ASSERT_EQ(parameter.rows(), c.mesh.points.rows());
   const ht::Points affine = (c.mesh.points * A.transpose()).rowwise() + b;
   EXPECT_LT((parameter - affine).cwiseAbs().maxCoeff(), 1e-12);
+  // The old vertices keep their positions in both spaces; each new one lies at the average
+  // of its parents (earlier vertices), so values interpolated through the parents are the
+  // piecewise linear interpolation: the affine map's own values at the new points.
+  const Eigen::Index n = sourceBefore.rows();
+  ASSERT_EQ(parents.size(), size_t(added));
+  ASSERT_EQ(c.mesh.points.rows(), n + added);
+  EXPECT_TRUE((c.mesh.points.topRows(n).array() == sourceBefore.array()).all());
+  EXPECT_TRUE((parameter.topRows(n).array() == parameterBefore.array()).all());
+  for (size_t k = 0; k < parents.size(); ++k)
+  {
+    int count = 0;
+    for (int q : parents[k])
+    {
+      EXPECT_LT(q, n + Eigen::Index(k));
+      count += q >= 0;
+    }
+    EXPECT_GE(count, 2);
+    EXPECT_EQ(ids[size_t(n) + k], -1);
+  }
+  for (Eigen::Index i = 0; i < n; ++i)
+    EXPECT_EQ(ids[size_t(i)], int(i) + 3);
+  const Eigen::MatrixXd carried = ht::interpolateAtNewVertices(Eigen::MatrixXd(parameterBefore), parents);
+  EXPECT_LT((carried - Eigen::MatrixXd(affine)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((ht::interpolateAtNewVertices(Eigen::MatrixXd(sourceBefore), parents) -
+              Eigen::MatrixXd(c.mesh.points)).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_NEAR(totalVolume(c.mesh), volume, 1e-12);
   EXPECT_EQ(nonPositiveTets(c.mesh), 0);
   EXPECT_EQ(sortedTriangles(ht::extractBoundary(c.mesh).surface.triangles),
