@@ -452,8 +452,9 @@ bool runMap(const ht::TetMesh& mesh, const std::vector<unsigned char>& masks, do
   if (ok)
   {
     run.repaired = run.map.parameter;
-    ht::TetMesh repairedMesh = mesh; // the repair may flip tets
-    ok = ht::repairBijectivity(repairedMesh, masks, run.map.scales, run.repaired, run.repair);
+    ht::TetMesh repairedMesh = mesh; // the repair may flip and refine tets
+    std::vector<unsigned char> repairedMasks = masks;
+    ok = ht::repairBijectivity(repairedMesh, repairedMasks, run.map.scales, run.repaired, run.repair);
   }
   if (!ok)
     std::cerr << "map at tolerance " << tolerance << ": " << ok.message << "\n";

@@ -2,6 +2,7 @@
 
 #include "BoundarySurface.h"
 #include "CotangentStiffness.h"
+#include "FlatElements.h"
 #include "HarmonicSolve.h"
 #include "MemoryEstimate.h"
 #include "TetFlips.h"
@@ -27,12 +28,64 @@ int countOutsideCuboid(const Points& parameter, const Eigen::Vector3d& scales)
   return outside;
 }
 
-Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
+namespace
+{
+// Tets of the optimization's energy (not flat by construction) that are not positively
+// oriented in parameter space (exact predicate).
+std::vector<int> nonPositiveTets(
+  const TetMesh& mesh, const std::vector<unsigned char>& masks, const Points& parameter)
+{
+  std::vector<int> bad;
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+  {
+    const int* v = &mesh.tets(t, 0);
+    if (flatKind(v, masks) != FlatKind::None)
+      continue;
+    if (orientation3d(&parameter(v[0], 0), &parameter(v[1], 0), &parameter(v[2], 0),
+          &parameter(v[3], 0)) <= 0)
+      bad.push_back(int(t));
+  }
+  return bad;
+}
+
+// The tets within `rings` rings of `seeds` (a ring: every tet sharing a vertex), seeds
+// included, sorted.
+std::vector<int> withRings(const TetMesh& mesh, std::vector<int> seeds, int rings)
+{
+  const Eigen::Index n = mesh.points.rows();
+  std::vector<std::vector<int>> tetsOf(static_cast<size_t>(n));
+  if (rings > 0)
+    for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+      for (int k = 0; k < 4; ++k)
+        tetsOf[size_t(mesh.tets(t, k))].push_back(int(t));
+  std::vector<char> chosen(size_t(mesh.tets.rows()), 0);
+  for (int t : seeds)
+    chosen[size_t(t)] = 1;
+  for (int ring = 0; ring < rings; ++ring)
+  {
+    std::vector<int> next;
+    for (int t : seeds)
+      for (int k = 0; k < 4; ++k)
+        for (int u : tetsOf[size_t(mesh.tets(t, k))])
+          if (!chosen[size_t(u)])
+          {
+            chosen[size_t(u)] = 1;
+            next.push_back(u);
+          }
+    seeds.insert(seeds.end(), next.begin(), next.end());
+  }
+  std::sort(seeds.begin(), seeds.end());
+  return seeds;
+}
+}
+
+Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
   const Eigen::Vector3d& scales, Points& parameter, BijectivityReport& report,
   const BijectivityOptions& options, const ProgressCallback& progress)
 {
   const auto start = std::chrono::steady_clock::now();
   report = {};
+  report.inputVertices = int(mesh.points.rows());
   if (options.checkMemory)
     if (Status fits = checkMemoryFits(double(mesh.points.rows()), MapKind::Optimized); !fits)
       return fits;
@@ -93,7 +146,14 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
       return reportProgress(progress, from + (to - from) * fraction, name);
     });
   };
-  const Tets originalTets = mesh.tets;
+  // What a repair that fails or is not kept restores (flips change the tets, refinement
+  // the points and masks too).
+  const TetMesh originalMesh = mesh;
+  const std::vector<unsigned char> originalMasks = masks;
+  const auto restore = [&]() {
+    mesh = originalMesh;
+    masks = originalMasks;
+  };
   // The optimization keeps a boundary that is one to one onto the cuboid's faces; where the
   // embedding could not make it so, there is nothing it may start from: the map is
   // measured as it is and the reason given (not a failure: the caller gets the map and
@@ -105,8 +165,7 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   else
   {
     // One foldover-free optimization of the whole map, boundary sliding (MapOptimization.h).
-    const BoundarySurface boundary = extractBoundary(mesh);
-    const Triangles& triangles = boundary.surface.triangles;
+    Triangles triangles = extractBoundary(mesh).surface.triangles;
     std::vector<int> patchOfTriangle(size_t(triangles.rows()), -1);
     for (Eigen::Index f = 0; f < triangles.rows(); ++f)
     {
@@ -141,7 +200,7 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
       report.optimizeSeconds += since(stageStart);
       if (!status)
       {
-        mesh.tets = originalTets;
+        restore();
         return status;
       }
       report.optimization.iterations += again.iterations;
@@ -169,7 +228,7 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
       ok = flipToUntangle(mesh, x, masks, flips, options.flips);
       if (!ok)
       {
-        mesh.tets = originalTets;
+        restore();
         return ok;
       }
       report.flips += flips.flips();
@@ -179,6 +238,70 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
       ok = optimizeAgain(untangling, 0.7 + 0.1 * (1.0 - std::pow(0.5, round)));
       if (!ok)
         return ok;
+    }
+    // Where tets still stay non-positive, no positions exist for this connectivity (or the
+    // optimization cannot reach them): the mesh is refined there, the new vertices at the
+    // midpoints of the edges of those tets and their rings (the map is unchanged and gains
+    // free vertices), then optimized again. A round that leaves as many non-positive tets
+    // as before it is undone, and the rounds end.
+    report.nonPositiveBeforeRefinement = report.optimization.nonPositiveAfter;
+    for (int round = 0; round < options.refineRounds &&
+         report.optimization.nonPositiveAfter > 0 && !report.optimization.timedOut;
+         ++round)
+    {
+      const auto refineStart = std::chrono::steady_clock::now();
+      const std::vector<int> stuck = nonPositiveTets(mesh, masks, x);
+      if (stuck.empty())
+        break; // non-positive in floating point only: nothing the exact predicate sees
+      const std::vector<int> chosen = withRings(mesh, stuck, options.refineRings);
+      // The state before the round, restored when it does not help.
+      const TetMesh meshBefore = mesh;
+      const std::vector<unsigned char> masksBefore = masks;
+      const Points xBefore = x;
+      const Triangles trianglesBefore = triangles;
+      const std::vector<int> patchesBefore = patchOfTriangle;
+      const MapOptimizationReport optimizationBefore = report.optimization;
+      const int before = report.optimization.nonPositiveAfter;
+      int added = 0;
+      std::vector<VertexParents> parents;
+      ok = refineTets(mesh, masks, triangles, patchOfTriangle, chosen, &x, nullptr, &added, &parents);
+      if (!ok)
+      {
+        restore();
+        return Status::failure("bijectivity repair, refinement: " + ok.message);
+      }
+      // Fixed coordinates exact: a midpoint of two face values is one, but a centroid of
+      // three (a split of kind (e)) need not be.
+      for (Eigen::Index i = meshBefore.points.rows(); i < x.rows(); ++i)
+        for (int k = 0; k < 3; ++k)
+        {
+          if (masks[size_t(i)] & (1u << (2 * k)))
+            x(i, k) = scales[k];
+          else if (masks[size_t(i)] & (1u << (2 * k + 1)))
+            x(i, k) = 0.0;
+        }
+      report.refineSeconds += since(refineStart);
+      ok = optimizeAgain(untangling, 0.8 + 0.1 * (1.0 - std::pow(0.5, round)));
+      if (!ok)
+        return ok;
+      if (report.optimization.nonPositiveAfter >= before)
+      {
+        // No better: the round is undone (its optimization's effort stays counted).
+        mesh = meshBefore;
+        masks = masksBefore;
+        x = xBefore;
+        triangles = trianglesBefore;
+        patchOfTriangle = patchesBefore;
+        report.optimization.nonPositiveAfter = optimizationBefore.nonPositiveAfter;
+        report.optimization.energyAfter = optimizationBefore.energyAfter;
+        report.optimization.minJacobianAfter = optimizationBefore.minJacobianAfter;
+        report.optimization.stalled = optimizationBefore.stalled;
+        break;
+      }
+      ++report.refineRounds;
+      report.refinedTets += int(chosen.size());
+      report.refinedVertices += added;
+      report.newVertexParents.insert(report.newVertexParents.end(), parents.begin(), parents.end());
     }
     if (report.optimization.nonPositiveAfter > 0 && options.optimization.polishTangled &&
       !report.optimization.timedOut)
@@ -200,8 +323,11 @@ Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
   if (report.kept)
     parameter = x;
   else
-    mesh.tets = originalTets; // the input's map on the input's mesh
-  report.tetsChanged = report.kept && report.flips > 0;
+    restore(); // the input's map on the input's mesh
+  report.pointsChanged = report.kept && report.refinedVertices > 0;
+  report.tetsChanged = report.kept && (report.flips > 0 || report.pointsChanged);
+  if (!report.pointsChanged)
+    report.newVertexParents.clear();
   report.qualityAfter = report.kept ? repaired : measureMapQuality(mesh, parameter, &masks);
   record(report.qualityAfter, parameter,
     report.invertedAfter, report.flatAfter, report.meanMipsAfter, report.maxMipsAfter,

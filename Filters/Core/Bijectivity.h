@@ -6,6 +6,10 @@
 //      their faces (MapOptimization.h): folds and squeeze go together;
 //   4. where tets stay inverted (no positions of these vertices untangle them), the mesh
 //      is flipped there (TetFlips.h) and step 3 runs again, while each round leaves fewer;
+//   5. where tets still stay non-positive (no positions exist for the connectivity there),
+//      the mesh is refined around them (FlatElements.h, refineTets: every edge of them and
+//      of their neighbours split at its midpoint, the map unchanged) and step 3 runs again,
+//      while each round leaves fewer;
 //      where some still stay, a last run optimizes the rest of the map around them
 //      (MapOptimizationOptions::polishTangled).
 // When it succeeds every tet is positively oriented and, the boundary being one to one
@@ -13,6 +17,7 @@
 #pragma once
 
 #include "BoundaryEmbedding.h"
+#include "FlatElements.h"
 #include "MapOptimization.h"
 #include "MapQuality.h"
 #include "TetFlips.h"
@@ -29,6 +34,14 @@ struct BijectivityOptions
   // (More rounds did not untangle max-planck twisted's last tet and cost fandisk minutes.)
   FlipOptions flips;
   int flipRounds = 2;
+  // Local refinement where tets stay non-positive after the flips: every edge of those
+  // tets and of the tets within refineRings rings of them (sharing a vertex, ring by ring)
+  // is split at its midpoint (refineTets: the piecewise linear map is unchanged and the
+  // new vertices are free), then the optimization runs again. A round is kept when it
+  // leaves fewer non-positive tets than before it (otherwise it is undone and the rounds
+  // end), at most refineRounds rounds; 0 keeps the vertices (the mesh then keeps its size).
+  int refineRounds = 3;
+  int refineRings = 1;
   // Refuse, before anything is optimized, a mesh whose estimated peak memory with the
   // optimized map exceeds the memory available (MemoryEstimate.h).
   bool checkMemory = true;
@@ -43,7 +56,20 @@ struct BijectivityReport
   double optimizeSeconds = 0; // every round of step 3
   int flips = 0;              // flips applied (TetFlips.h)
   double flipSeconds = 0;
-  bool tetsChanged = false;   // the repaired map lives on flipped tets: mesh.tets changed
+  bool tetsChanged = false;   // the repaired map lives on other tets: mesh.tets changed
+  // Refinement (step 5), counted over the rounds kept:
+  int nonPositiveBeforeRefinement = 0; // non-positive tets left by the flips (0: not needed)
+  int refineRounds = 0;       // rounds kept
+  int refinedTets = 0;        // tets chosen for refinement (the stuck ones and their rings)
+  int refinedVertices = 0;    // vertices added: newVertexParents.size()
+  double refineSeconds = 0;   // the splits alone (their optimizations are in optimizeSeconds)
+  // The repaired map lives on a refined mesh: mesh.points, masks and parameter have
+  // inputVertices + refinedVertices rows, the input's vertices first and unchanged in
+  // the source. Vertex inputVertices + k lies at the average of newVertexParents[k] in the
+  // input's mesh (FlatElements.h, interpolateAtNewVertices).
+  bool pointsChanged = false;
+  int inputVertices = 0;
+  std::vector<VertexParents> newVertexParents;
   MapQuality qualityBefore, qualityAfter; // the input map's and the result's
   int invertedBefore = 0, invertedAfter = 0; // exact predicate; flat-by-construction excluded
   int flatBefore = 0, flatAfter = 0; // exactly flat, or positive below MapQuality::flatThreshold
@@ -62,15 +88,18 @@ struct BijectivityReport
 int countOutsideCuboid(const Points& parameter, const Eigen::Vector3d& scales);
 
 // mesh: #V points, #T positively oriented tets; masks: #V patch masks (Mesh.h); scales:
-// c0, c1, c2 > 0; parameter: #V by 3, the map, repaired in place.
+// c0, c1, c2 > 0; parameter: #V by 3, the map, repaired in place. All three grow when the
+// repair refines the mesh (report.pointsChanged).
 // A map that stays tangled is not a failure: report.bijective is false. The repaired
 // positions replace parameter only when report.kept; otherwise parameter is unchanged.
 // Fails on malformed input, a layout the boundary stage cannot work with, a mesh too
 // large for the memory available (checkMemory), or cancellation.
 // mesh.tets may change: where no position untangles a tet the mesh is flipped (same
-// vertices, same boundary; report.tetsChanged), and the repaired map is piecewise linear
-// on the new tets. A repair that is not kept leaves mesh as it was.
-Status repairBijectivity(TetMesh& mesh, const std::vector<unsigned char>& masks,
+// vertices, same boundary; report.tetsChanged) and then refined (vertices appended, the
+// boundary triangles split with each part on its parent's patch, fixed coordinates of the
+// new vertices exact; report.pointsChanged), and the repaired map is piecewise linear on
+// the new tets. A repair that is not kept leaves mesh, masks and parameter as they were.
+Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
   const Eigen::Vector3d& scales, Points& parameter, BijectivityReport& report,
   const BijectivityOptions& options = {}, const ProgressCallback& progress = {});
 }

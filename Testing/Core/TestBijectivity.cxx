@@ -3,10 +3,18 @@
 // meshes are in Testing/Pipeline (TestPipeline, EnforceBijectivity).
 #include "Bijectivity.h"
 #include "BoundaryEmbedding.h"
+#include "BoundarySurface.h"
+#include "FlatElements.h"
 #include "MapQuality.h"
+#include "TetFlips.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iostream>
 
 namespace
 {
@@ -53,6 +61,132 @@ struct FoldedCube
       parameter.row(interior) += Eigen::RowVector3d(0.35, 0.4, -0.3);
   }
 };
+
+using ht::testing::BumpedCube;
+
+// The boundary triangles of a mesh with their patch (the one bit their masks share; -1
+// when not exactly one), and the source area of each patch.
+std::array<double, ht::PatchCount> patchAreas(
+  const ht::TetMesh& mesh, const std::vector<unsigned char>& masks, int* unlabelled)
+{
+  std::array<double, ht::PatchCount> area{};
+  *unlabelled = 0;
+  const ht::Triangles triangles = ht::extractBoundary(mesh).surface.triangles;
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    const unsigned common = masks[size_t(triangles(f, 0))] & masks[size_t(triangles(f, 1))] &
+      masks[size_t(triangles(f, 2))];
+    int patch = -1;
+    for (int q = 0; q < ht::PatchCount; ++q)
+      if (common == (1u << q))
+        patch = q;
+    if (patch < 0)
+    {
+      ++*unlabelled;
+      continue;
+    }
+    const Eigen::Vector3d a = mesh.points.row(triangles(f, 0)), b = mesh.points.row(triangles(f, 1)),
+                          c = mesh.points.row(triangles(f, 2));
+    area[size_t(patch)] += 0.5 * (b - a).cross(c - a).norm();
+  }
+  return area;
+}
+}
+
+TEST(Bijectivity, ConstructedCaseIsValidAndHasNoPositions)
+{
+  BumpedCube c;
+  ASSERT_GE(c.p, 0);
+  for (Eigen::Index t = 0; t < c.mesh.tets.rows(); ++t)
+    ASSERT_GT(c.orientation(c.mesh.tets(t, 0), c.mesh.tets(t, 1), c.mesh.tets(t, 2), c.mesh.tets(t, 3)), 0)
+      << "tet " << t;
+  const Eigen::Vector3d X = c.mesh.points.row(c.x), Y = c.mesh.points.row(c.y),
+                        Z = c.mesh.points.row(c.z), M = c.mesh.points.row(c.m);
+  EXPECT_NEAR(ht::testing::totalVolume(c.mesh), 1.0 + std::abs((Y - X).cross(Z - X).dot(M - X)) / 6, 1e-12);
+  EXPECT_TRUE(c.segmentMissesTriangle);
+  // The bottom triangle is an interior face of kind (e): a forced fold.
+  const ht::BoundarySurface boundary = ht::extractBoundary(c.mesh);
+  int unlabelled = 0;
+  patchAreas(c.mesh, c.masks, &unlabelled);
+  EXPECT_EQ(unlabelled, 0);
+  std::vector<int> labels;
+  for (Eigen::Index f = 0; f < boundary.surface.triangles.rows(); ++f)
+  {
+    const unsigned common = c.masks[size_t(boundary.surface.triangles(f, 0))] &
+      c.masks[size_t(boundary.surface.triangles(f, 1))] & c.masks[size_t(boundary.surface.triangles(f, 2))];
+    int patch = 0;
+    while (common != (1u << patch))
+      ++patch;
+    labels.push_back(patch);
+  }
+  EXPECT_EQ(ht::countForcedFolds(c.mesh.tets, c.masks, boundary.surface.triangles, labels).interiorFaces, 1);
+  EXPECT_EQ(ht::measureMapQuality(c.mesh, c.parameter, &c.masks).inverted, 1);
+}
+
+TEST(Bijectivity, FlipsAndOptimizationCannotClearAForcedFold)
+{
+  BumpedCube c;
+  ht::BijectivityOptions options;
+  options.refineRounds = 0;
+  ht::BijectivityReport report;
+  const ht::Status ok = ht::repairBijectivity(c.mesh, c.masks, c.scales, c.parameter, report, options);
+  ASSERT_TRUE(ok.ok) << ok.message;
+  EXPECT_FALSE(report.bijective);
+  EXPECT_GE(report.invertedAfter + report.flatAfter, 1);
+  EXPECT_FALSE(report.pointsChanged);
+  EXPECT_EQ(c.mesh.points.rows(), 218);
+  std::cout << "without refinement: " << report.flips << " flips, " << report.invertedAfter
+            << " inverted, " << report.flatAfter << " flat\n";
+}
+
+TEST(Bijectivity, LocalRefinementClearsAForcedFold)
+{
+  BumpedCube c;
+  const ht::TetMesh input = c.mesh;
+  const std::vector<unsigned char> inputMasks = c.masks;
+  int unlabelled = 0;
+  const std::array<double, ht::PatchCount> areas = patchAreas(c.mesh, c.masks, &unlabelled);
+  const double volume = ht::testing::totalVolume(c.mesh);
+  ht::BijectivityReport report;
+  const ht::Status ok = ht::repairBijectivity(c.mesh, c.masks, c.scales, c.parameter, report);
+  ASSERT_TRUE(ok.ok) << ok.message;
+  EXPECT_TRUE(report.bijective);
+  EXPECT_EQ(report.invertedAfter, 0);
+  EXPECT_EQ(report.flatAfter, 0);
+  EXPECT_EQ(report.outsideAfter, 0);
+  EXPECT_GE(report.nonPositiveBeforeRefinement, 1);
+  EXPECT_GE(report.refineRounds, 1);
+  std::cout << report.flips << " flips, then " << report.nonPositiveBeforeRefinement
+            << " non-positive; refinement: " << report.refineRounds << " rounds, "
+            << report.refinedTets << " tets refined, " << report.refinedVertices
+            << " vertices added to " << report.inputVertices << "\n";
+  ASSERT_TRUE(report.pointsChanged);
+  EXPECT_TRUE(report.tetsChanged);
+  // The new mesh: the input's vertices first, unchanged; each new one at its parents' average.
+  const Eigen::Index n = input.points.rows();
+  EXPECT_EQ(report.inputVertices, n);
+  ASSERT_EQ(c.mesh.points.rows(), n + report.refinedVertices);
+  ASSERT_EQ(report.newVertexParents.size(), size_t(report.refinedVertices));
+  ASSERT_EQ(c.masks.size(), size_t(c.mesh.points.rows()));
+  ASSERT_EQ(c.parameter.rows(), c.mesh.points.rows());
+  EXPECT_TRUE((c.mesh.points.topRows(n).array() == input.points.array()).all());
+  EXPECT_TRUE(std::equal(inputMasks.begin(), inputMasks.end(), c.masks.begin()));
+  const Eigen::MatrixXd interpolated =
+    ht::interpolateAtNewVertices(Eigen::MatrixXd(input.points), report.newVertexParents);
+  EXPECT_LT((interpolated - Eigen::MatrixXd(c.mesh.points)).cwiseAbs().maxCoeff(), 1e-15);
+  // Local: the stuck tets and their ring, a small part of the mesh.
+  EXPECT_GT(report.refinedVertices, 0);
+  EXPECT_LT(report.refinedTets, input.tets.rows() / 10);
+  // The source solid, its tets positive, the layout (patch areas) and fixed coordinates kept.
+  EXPECT_NEAR(ht::testing::totalVolume(c.mesh), volume, 1e-12);
+  EXPECT_EQ(ht::countNonPositiveTets(c.mesh.tets, c.mesh.points), 0);
+  const std::array<double, ht::PatchCount> after = patchAreas(c.mesh, c.masks, &unlabelled);
+  EXPECT_EQ(unlabelled, 0);
+  for (int q = 0; q < ht::PatchCount; ++q)
+    EXPECT_NEAR(after[size_t(q)], areas[size_t(q)], 1e-12) << ht::patchName(q);
+  EXPECT_EQ(offFace(c.masks, c.scales, c.parameter), 0);
+  EXPECT_EQ(ht::measureMapQuality(c.mesh, c.parameter, &c.masks).inverted, 0);
+  EXPECT_EQ(ht::countFoldedBoundaryTriangles(c.mesh, c.masks, c.parameter), 0);
 }
 
 TEST(BoundaryEmbedding, UnfoldsFacesAndBordersAndKeepsFixedCoordinates)
@@ -146,7 +280,7 @@ TEST(Bijectivity, PullsVerticesBackIntoTheCuboid)
   // along a free coordinate (as the failed maximum principle does), and a border
   // overshooting its corner.
   ht::TetMesh mesh = ht::testing::unitCubeTets(4);
-  const auto masks = cubeFaceMasks(mesh);
+  auto masks = cubeFaceMasks(mesh);
   const Eigen::Vector3d scales(1, 1, 1);
   ht::Points parameter = mesh.points;
   const Eigen::Index border = vertexAt(mesh, 1.0, 1.0, 0.75);

@@ -119,7 +119,7 @@ TEST(MemoryEstimate, TheLimitCanBeGivenAndTheMessageNamesTheMap)
 TEST(MemoryEstimate, TheRepairRefusesAMeshTooLargeForTheOptimization)
 {
   ht::TetMesh mesh = ht::testing::unitCubeTets(17); // 5,832 vertices
-  const std::vector<unsigned char> masks = ht::testing::cubeFaceMasks(mesh);
+  std::vector<unsigned char> masks = ht::testing::cubeFaceMasks(mesh);
   const MemoryLimit limit("1e8");
   ht::Points parameter = mesh.points;
   ht::BijectivityReport report;

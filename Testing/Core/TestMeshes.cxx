@@ -1,9 +1,11 @@
 #include "TestMeshes.h"
 
+#include "MapQuality.h"
 #include "ObjText.h"
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <array>
 #include <fstream>
 #include <map>
@@ -206,5 +208,65 @@ double totalVolume(const TetMesh& mesh)
     sum += e.determinant() / 6.0;
   }
   return sum;
+}
+
+BumpedCube::BumpedCube()
+{
+  mesh = unitCubeTets(5);
+  masks = cubeFaceMasks(mesh);
+  // A cube tet with three vertices inside the bottom face (bottom only): (x, y, z) and p.
+  for (Eigen::Index t = 0; t < mesh.tets.rows() && p < 0; ++t)
+  {
+    std::vector<int> bottom, other;
+    for (int k = 0; k < 4; ++k)
+    {
+      const int v = mesh.tets(t, k);
+      (masks[size_t(v)] == (1u << Bottom) ? bottom : other).push_back(v);
+    }
+    if (bottom.size() != 3)
+      continue;
+    // Ordered so that (x, y, z, p) is positive.
+    x = bottom[0], y = bottom[1], z = bottom[2], p = other[0];
+    if (orientation(x, y, z, p) < 0)
+      std::swap(x, y);
+  }
+  const Eigen::RowVector3d X = mesh.points.row(x), Y = mesh.points.row(y), Z = mesh.points.row(z);
+  const Eigen::RowVector3d c = (X + Y + Z) / 3.0, d = (X + Y) / 2.0 - c; // towards edge (x, y)
+  const Eigen::RowVector3d down(0, 0, -0.1);
+  const Eigen::RowVector3d M = c + 4.0 * d + down;          // out past the edge (x, y)
+  const Eigen::RowVector3d E = 0.5 * M + 0.5 * (c + 0.9 * d); // inside the tet (x, y, z, m)
+  m = int(mesh.points.rows());
+  e = m + 1;
+  mesh.points.conservativeResize(m + 2, 3);
+  mesh.points.row(m) = M;
+  mesh.points.row(e) = E;
+  const Eigen::Index first = mesh.tets.rows();
+  mesh.tets.conservativeResize(first + 4, 4);
+  // (x,y,z,m) is negative ((x,y,z) faces down, m lies below): its positive parts at e.
+  mesh.tets.row(first) << y, x, m, e;
+  mesh.tets.row(first + 1) << z, y, m, e;
+  mesh.tets.row(first + 2) << x, z, m, e;
+  mesh.tets.row(first + 3) << x, y, z, e;
+  for (Eigen::Index t = first; t < first + 4; ++t)
+    if (orientation(mesh.tets(t, 0), mesh.tets(t, 1), mesh.tets(t, 2), mesh.tets(t, 3)) < 0)
+      std::swap(mesh.tets(t, 0), mesh.tets(t, 1));
+  masks.push_back((unsigned char)(1u << Bottom));
+  masks.push_back(0);
+  parameter = mesh.points;
+  parameter.row(m) = c;
+  parameter.row(e) = c + Eigen::RowVector3d(0, 0, 0.02);
+  // Where the segment e-p crosses the bottom plane, in barycentric coordinates of
+  // (x, y, z): some negative one means the 2-3 flip's tets are not all positive.
+  const Eigen::RowVector3d P = mesh.points.row(p);
+  const Eigen::RowVector3d cross = E + (P - E) * (-E[2] / (P[2] - E[2]));
+  Eigen::Matrix2d A;
+  A << X[0] - Z[0], Y[0] - Z[0], X[1] - Z[1], Y[1] - Z[1];
+  const Eigen::Vector2d l = A.inverse() * Eigen::Vector2d(cross[0] - Z[0], cross[1] - Z[1]);
+  segmentMissesTriangle = l[0] < 0 || l[1] < 0 || l[0] + l[1] > 1;
+}
+
+int BumpedCube::orientation(int a, int b, int c, int d) const
+{
+  return orientation3d(&mesh.points(a, 0), &mesh.points(b, 0), &mesh.points(c, 0), &mesh.points(d, 0));
 }
 }
