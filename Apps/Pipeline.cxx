@@ -282,6 +282,10 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("borders_repaired", (long long)field(f, "BordersRepaired"));
   json.value("repair_iterations", (long long)field(f, "RepairIterations"));
   json.value("repair_flips", (long long)field(f, "RepairFlips"));
+  json.value("non_positive_before_refinement", (long long)field(f, "NonPositiveBeforeRefinement"));
+  json.value("repair_refine_rounds", (long long)field(f, "RepairRefineRounds"));
+  json.value("repair_refined_tets", (long long)field(f, "RepairRefinedTets"));
+  json.value("repair_refined_vertices", (long long)field(f, "RepairRefinedVertices"));
   json.value("flat_tetrahedra", (long long)field(f, "FlatTetrahedra"));
   json.value("flat_by_construction", (long long)field(f, "FlatByConstruction"));
   json.value("flat_elements_before_split", (long long)field(f, "FlatElementsBefore"));
@@ -368,6 +372,7 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("repair_boundary", field(f, "RepairBoundarySeconds"));
   json.value("repair_follow", field(f, "RepairFollowSeconds"));
   json.value("repair_flips", field(f, "RepairFlipSeconds"));
+  json.value("repair_refine", field(f, "RepairRefineSeconds"));
   json.value("repair_optimize", field(f, "OptimizationSeconds"));
   json.value("cuboid_stage", result.secondsCuboid);
   json.value("total", totalSeconds);

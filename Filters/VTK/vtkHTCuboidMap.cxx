@@ -7,14 +7,18 @@
 #include "vtkHTParallel.h"
 
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkSmartPointer.h"
 #include "vtkSignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+
+#include <string>
 
 vtkStandardNewMacro(vtkHTCuboidMap);
 
@@ -39,6 +43,70 @@ bool readForms(vtkUnstructuredGrid* input, ht::HarmonicForms& forms, std::vector
   const std::vector<double> maskValues = vtkHTCoreAdapter::pointValues(input, "PatchMask");
   masks.assign(maskValues.begin(), maskValues.end());
   return !masks.empty();
+}
+
+bool isFloating(vtkDataArray* array)
+{
+  return array->GetDataType() == VTK_FLOAT || array->GetDataType() == VTK_DOUBLE;
+}
+
+// The input's point arrays carried onto the refined mesh (Bijectivity.h, pointsChanged):
+// the input's vertices keep their tuples; a new vertex gets the average of its parents'
+// tuples in floating-point arrays (the linear interpolation along its edge, or over its
+// face or tet), and in integer arrays the parents' value where they all agree, else -1
+// (so SurfacePointId is -1, as for the flat split's vertices); PatchMask is the new
+// vertex's mask. Arrays that are not numeric are not carried.
+void carryPointData(vtkPointData* from, vtkPointData* to, vtkIdType inputPoints,
+  const std::vector<ht::VertexParents>& parents, const std::vector<unsigned char>& masks)
+{
+  const vtkIdType total = inputPoints + vtkIdType(parents.size());
+  for (int a = 0; a < from->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* in = from->GetArray(a);
+    if (!in || in->GetNumberOfTuples() != inputPoints)
+      continue;
+    vtkSmartPointer<vtkDataArray> out = vtk::TakeSmartPointer(in->NewInstance());
+    out->SetName(in->GetName());
+    const int components = in->GetNumberOfComponents();
+    out->SetNumberOfComponents(components);
+    out->SetNumberOfTuples(total);
+    for (vtkIdType i = 0; i < inputPoints; ++i)
+      out->SetTuple(i, i, in);
+    const bool floating = isFloating(in);
+    const bool patchMask = in->GetName() && std::string(in->GetName()) == "PatchMask";
+    for (size_t k = 0; k < parents.size(); ++k)
+    {
+      const vtkIdType i = inputPoints + vtkIdType(k);
+      for (int c = 0; c < components; ++c)
+      {
+        if (patchMask)
+        {
+          out->SetComponent(i, c, double(masks[size_t(i)]));
+          continue;
+        }
+        double sum = 0, first = 0;
+        int count = 0;
+        bool agree = true;
+        for (int p : parents[k])
+          if (p >= 0)
+          {
+            const double value = out->GetComponent(p, c);
+            if (count == 0)
+              first = value;
+            agree = agree && value == first;
+            sum += value;
+            ++count;
+          }
+        out->SetComponent(i, c, floating ? sum / count : (agree ? first : -1.0));
+      }
+    }
+    to->AddArray(out);
+  }
+}
+
+Eigen::VectorXd interpolated(const Eigen::VectorXd& values, const std::vector<ht::VertexParents>& parents)
+{
+  return ht::interpolateAtNewVertices(values, parents).col(0);
 }
 }
 
@@ -132,8 +200,22 @@ int vtkHTCuboidMap::RequestData(
     vtkErrorMacro("Cancelled after the integration; the output is empty.");
     return 0;
   }
-  output->ShallowCopy(input);
-  if (repair.tetsChanged)
+  if (repair.pointsChanged)
+  {
+    // The repair refined the mesh: the output is the new mesh, the input's point arrays
+    // interpolated at the new vertices, the forms' gradients those of the new tets; the
+    // input's cell arrays, which belong to other tets, are not carried.
+    output->Initialize();
+    vtkHTCoreAdapter::fromTetMesh(mesh.points, mesh.tets, output);
+    output->GetFieldData()->ShallowCopy(input->GetFieldData());
+    carryPointData(input->GetPointData(), output->GetPointData(), input->GetNumberOfPoints(),
+      repair.newVertexParents, masks);
+    vtkHTCoreAdapter::addFormGradients(output, mesh, interpolated(forms.u, repair.newVertexParents),
+      interpolated(forms.v, repair.newVertexParents), interpolated(forms.w, repair.newVertexParents));
+  }
+  else
+    output->ShallowCopy(input);
+  if (repair.tetsChanged && !repair.pointsChanged)
   {
     // The repair flipped tets (same vertices and boundary): the output takes the new
     // cells, and the per-tet gradients of the forms are those of the new tets.
@@ -233,6 +315,12 @@ int vtkHTCuboidMap::RequestData(
     double(repair.kept ? repair.boundary.foldedAfter : repair.boundary.foldedBefore));
   vtkHTCoreAdapter::setField(fields, "RepairKept", double(repair.kept));
   vtkHTCoreAdapter::setField(fields, "RepairFlips", double(repair.tetsChanged ? repair.flips : 0));
+  // Local refinement (Bijectivity.h, step 5): counted when the refined mesh is the output.
+  vtkHTCoreAdapter::setField(fields, "NonPositiveBeforeRefinement", double(repair.nonPositiveBeforeRefinement));
+  vtkHTCoreAdapter::setField(fields, "RepairRefineRounds", double(repair.pointsChanged ? repair.refineRounds : 0));
+  vtkHTCoreAdapter::setField(fields, "RepairRefinedTets", double(repair.pointsChanged ? repair.refinedTets : 0));
+  vtkHTCoreAdapter::setField(fields, "RepairRefinedVertices", double(repair.pointsChanged ? repair.refinedVertices : 0));
+  vtkHTCoreAdapter::setField(fields, "RepairRefineSeconds", repair.refineSeconds);
   vtkHTCoreAdapter::setField(fields, "BordersRepaired", double(repair.boundary.bordersRepaired));
   vtkHTCoreAdapter::setField(fields, "Bijective", double(bijective));
   vtkHTCoreAdapter::setField(fields, "ScaleSeconds", map.scaleSeconds);

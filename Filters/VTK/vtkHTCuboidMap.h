@@ -11,6 +11,16 @@
  *   inverted); field data: "Scales", "InvertedTetrahedra", "FlatTetrahedra",
  *   "FlatByConstruction", "MinJacobian", "MeanMIPS", "MaxMIPS", "Range_u/v/w", ...
  * Output 1: the same mesh in parameter space (points = ParameterCoordinates).
+ * With Enforce Bijectivity, the outputs' cells can differ from the input's: where no
+ * positions untangle a tet the repair flips tets and then refines the mesh around the
+ * tets that stay inverted (Bijectivity.h). A refined output has the input's points first,
+ * unchanged, and new points at edge midpoints (or face or tet centroids) after them; every
+ * numeric point array of the input is carried, interpolated linearly at the new points
+ * (floating-point arrays: the average of the parents' values; integer arrays: the parents'
+ * common value, else -1, so SurfacePointId is -1 there; PatchMask: the new point's own
+ * mask). The input's cell arrays are dropped then (the form gradients FormU, FormV, FormW
+ * are recomputed). Field data: "RepairRefinedVertices", "RepairRefineRounds",
+ * "RepairRefinedTets", "NonPositiveBeforeRefinement", "RepairRefineSeconds".
  */
 #ifndef vtkHTCuboidMap_h
 #define vtkHTCuboidMap_h

@@ -7,6 +7,14 @@ target_link_libraries(TestPipeline PRIVATE HarmonicTransferApp GTest::gtest_main
 target_compile_definitions(TestPipeline PRIVATE HT_SHARED_DATA_DIR="${HT_SHARED_DATA_DIR}")
 gtest_discover_tests(TestPipeline DISCOVERY_TIMEOUT 60 PROPERTIES LABELS pipeline)
 
+# The Cuboid Map filter on a constructed mesh its repair must refine (Testing/Core's
+# BumpedCube): the refined output and its interpolated point arrays.
+add_executable(TestRefinementPipeline TestRefinementPipeline.cxx ../Core/TestMeshes.cxx)
+target_link_libraries(TestRefinementPipeline PRIVATE HarmonicTransferApp GTest::gtest_main)
+target_include_directories(TestRefinementPipeline PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Core")
+target_compile_definitions(TestRefinementPipeline PRIVATE HT_SHARED_DATA_DIR="${HT_SHARED_DATA_DIR}")
+gtest_discover_tests(TestRefinementPipeline DISCOVERY_TIMEOUT 60 PROPERTIES LABELS pipeline)
+
 add_executable(TestPartitionFilter TestPartitionFilter.cxx)
 target_link_libraries(TestPartitionFilter PRIVATE HarmonicTransferApp GTest::gtest_main
   VTK::CommonTransforms VTK::CommonExecutionModel)
