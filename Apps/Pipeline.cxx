@@ -284,6 +284,7 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("repair_flips", (long long)field(f, "RepairFlips"));
   json.value("non_positive_before_refinement", (long long)field(f, "NonPositiveBeforeRefinement"));
   json.value("repair_refine_rounds", (long long)field(f, "RepairRefineRounds"));
+  json.value("repair_refine_rounds_tried", (long long)field(f, "RepairRefineRoundsTried"));
   json.value("repair_refined_tets", (long long)field(f, "RepairRefinedTets"));
   json.value("repair_refined_vertices", (long long)field(f, "RepairRefinedVertices"));
   json.value("flat_tetrahedra", (long long)field(f, "FlatTetrahedra"));

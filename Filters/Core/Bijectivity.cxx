@@ -243,8 +243,11 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
     // optimization cannot reach them): the mesh is refined there, the new vertices at the
     // midpoints of the edges of those tets and their rings (the map is unchanged and gains
     // free vertices), then optimized again. A round that leaves as many non-positive tets
-    // as before it is undone, and the rounds end.
+    // as before it is undone; it is tried once more with one ring more, and then the
+    // rounds end.
     report.nonPositiveBeforeRefinement = report.optimization.nonPositiveAfter;
+    int rings = options.refineRings;
+    bool widened = false;
     for (int round = 0; round < options.refineRounds &&
          report.optimization.nonPositiveAfter > 0 && !report.optimization.timedOut;
          ++round)
@@ -253,7 +256,8 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
       const std::vector<int> stuck = nonPositiveTets(mesh, masks, x);
       if (stuck.empty())
         break; // non-positive in floating point only: nothing the exact predicate sees
-      const std::vector<int> chosen = withRings(mesh, stuck, options.refineRings);
+      const std::vector<int> chosen = withRings(mesh, stuck, rings);
+      ++report.refineRoundsTried;
       // The state before the round, restored when it does not help.
       const TetMesh meshBefore = mesh;
       const std::vector<unsigned char> masksBefore = masks;
@@ -296,7 +300,11 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
         report.optimization.energyAfter = optimizationBefore.energyAfter;
         report.optimization.minJacobianAfter = optimizationBefore.minJacobianAfter;
         report.optimization.stalled = optimizationBefore.stalled;
-        break;
+        if (widened)
+          break;
+        widened = true;
+        ++rings;
+        continue;
       }
       ++report.refineRounds;
       report.refinedTets += int(chosen.size());

@@ -318,6 +318,7 @@ int vtkHTCuboidMap::RequestData(
   // Local refinement (Bijectivity.h, step 5): counted when the refined mesh is the output.
   vtkHTCoreAdapter::setField(fields, "NonPositiveBeforeRefinement", double(repair.nonPositiveBeforeRefinement));
   vtkHTCoreAdapter::setField(fields, "RepairRefineRounds", double(repair.pointsChanged ? repair.refineRounds : 0));
+  vtkHTCoreAdapter::setField(fields, "RepairRefineRoundsTried", double(repair.refineRoundsTried));
   vtkHTCoreAdapter::setField(fields, "RepairRefinedTets", double(repair.pointsChanged ? repair.refinedTets : 0));
   vtkHTCoreAdapter::setField(fields, "RepairRefinedVertices", double(repair.pointsChanged ? repair.refinedVertices : 0));
   vtkHTCoreAdapter::setField(fields, "RepairRefineSeconds", repair.refineSeconds);

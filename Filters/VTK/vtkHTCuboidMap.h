@@ -20,7 +20,7 @@
  * common value, else -1, so SurfacePointId is -1 there; PatchMask: the new point's own
  * mask). The input's cell arrays are dropped then (the form gradients FormU, FormV, FormW
  * are recomputed). Field data: "RepairRefinedVertices", "RepairRefineRounds",
- * "RepairRefinedTets", "NonPositiveBeforeRefinement", "RepairRefineSeconds".
+ * "RepairRefineRoundsTried", "RepairRefinedTets", "NonPositiveBeforeRefinement", "RepairRefineSeconds".
  */
 #ifndef vtkHTCuboidMap_h
 #define vtkHTCuboidMap_h
