@@ -209,6 +209,7 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
       report.optimization.nonPositiveAfter = again.nonPositiveAfter;
       report.optimization.energyAfter = again.energyAfter;
       report.optimization.minJacobianAfter = again.minJacobianAfter;
+      report.optimization.finalEpsilon = again.finalEpsilon;
       report.optimization.stalled = again.stalled;
       report.optimization.timedOut = report.optimization.timedOut || again.timedOut;
       return status;
@@ -243,11 +244,10 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
     // optimization cannot reach them): the mesh is refined there, the new vertices at the
     // midpoints of the edges of those tets and their rings (the map is unchanged and gains
     // free vertices), then optimized again. A round that leaves as many non-positive tets
-    // as before it is undone; it is tried once more with one ring more, and then the
-    // rounds end.
+    // as before it is undone, and the rounds end. (Measured and dropped: trying such a
+    // round once more with two rings, and starting the round's eps where the last run
+    // ended; docs/decisions.md, section 25.)
     report.nonPositiveBeforeRefinement = report.optimization.nonPositiveAfter;
-    int rings = options.refineRings;
-    bool widened = false;
     for (int round = 0; round < options.refineRounds &&
          report.optimization.nonPositiveAfter > 0 && !report.optimization.timedOut;
          ++round)
@@ -256,7 +256,7 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
       const std::vector<int> stuck = nonPositiveTets(mesh, masks, x);
       if (stuck.empty())
         break; // non-positive in floating point only: nothing the exact predicate sees
-      const std::vector<int> chosen = withRings(mesh, stuck, rings);
+      const std::vector<int> chosen = withRings(mesh, stuck, options.refineRings);
       ++report.refineRoundsTried;
       // The state before the round, restored when it does not help.
       const TetMesh meshBefore = mesh;
@@ -299,12 +299,9 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
         report.optimization.nonPositiveAfter = optimizationBefore.nonPositiveAfter;
         report.optimization.energyAfter = optimizationBefore.energyAfter;
         report.optimization.minJacobianAfter = optimizationBefore.minJacobianAfter;
+        report.optimization.finalEpsilon = optimizationBefore.finalEpsilon;
         report.optimization.stalled = optimizationBefore.stalled;
-        if (widened)
-          break;
-        widened = true;
-        ++rings;
-        continue;
+        break;
       }
       ++report.refineRounds;
       report.refinedTets += int(chosen.size());

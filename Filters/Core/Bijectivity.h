@@ -38,9 +38,8 @@ struct BijectivityOptions
   // tets and of the tets within refineRings rings of them (sharing a vertex, ring by ring)
   // is split at its midpoint (refineTets: the piecewise linear map is unchanged and the
   // new vertices are free), then the optimization runs again. A round is kept when it
-  // leaves fewer non-positive tets than before it; otherwise it is undone and tried once
-  // more with one ring more, and after a second such round the rounds end. At most
-  // refineRounds rounds in all; 0 keeps the vertices (the mesh then keeps its size).
+  // leaves fewer non-positive tets than before it; otherwise it is undone and the rounds
+  // end. At most refineRounds rounds; 0 keeps the vertices (the mesh then keeps its size).
   int refineRounds = 3;
   int refineRings = 1;
   // Refuse, before anything is optimized, a mesh whose estimated peak memory with the
@@ -61,7 +60,7 @@ struct BijectivityReport
   // Refinement (step 5), counted over the rounds kept:
   int nonPositiveBeforeRefinement = 0; // non-positive tets left by the flips (0: not needed)
   int refineRounds = 0;       // rounds kept
-  int refineRoundsTried = 0;  // rounds run, the undone ones included
+  int refineRoundsTried = 0;  // rounds run, the undone one included
   int refinedTets = 0;        // tets chosen for refinement (the stuck ones and their rings)
   int refinedVertices = 0;    // vertices added: newVertexParents.size()
   double refineSeconds = 0;   // the splits alone (their optimizations are in optimizeSeconds)
