@@ -820,7 +820,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
     };
     int quietSteps = 0;
     double leastSigma = options.minimumSigma;
-    int fewest = std::numeric_limits<int>::max(), lastGain = report.iterations;
+    int fewest = std::numeric_limits<int>::max(), lastGain = report.iterations, previousNonPositive = -1;
     for (int iteration = 0; report.iterations < options.maxIterations; ++iteration)
     {
       if (outOfTime())
@@ -965,8 +965,14 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       // Untangling that has not lowered the count of non-positive tets for a while is
       // stuck in this setting (e.g. a tet whose fold only the boundary can undo).
       // Progress: fewer non-positive tets, or a step that lowered the energy by a good
-      // share (a squeezed boundary relaxing before the tets can follow).
-      if (nonPositive < fewest || (accepted && (before - after) > options.progressDecrease * std::abs(before)))
+      // share (a squeezed boundary relaxing before the tets can follow), or a full Newton
+      // step that changed the tangle while eps falls (a squeezed solid relaxing: its count
+      // rises for a while before it falls; armadillo's limbs). A tangle that no step
+      // changes (tets whose det only follows eps down) is not progress.
+      const bool moving = accepted && alpha == 1 && eps > 0 && nonPositive != previousNonPositive;
+      previousNonPositive = nonPositive;
+      if (nonPositive < fewest || moving ||
+        (accepted && (before - after) > options.progressDecrease * std::abs(before)))
       {
         fewest = std::min(fewest, nonPositive);
         lastGain = report.iterations;
