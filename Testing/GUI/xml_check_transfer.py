@@ -7,7 +7,8 @@ checks them (a multiblock of 2 blocks with the structures' points, all transferr
 the blob; Elevation carried over in about [0, 1]; 6 x 6 x 6 hexes and the padding layer, 0
 inverted), then the view arranged as journey_transfer.py's (the structures in the blob's
 outline, a slice coloured by Elevation, the hex mesh by Scaled Jacobian), its screenshot
-(both ends of Elevation) and a grab of the window (xml_transfer_window.png). paraview's
+(both ends of Elevation); grab_and_finish(), the XML's last event, grabs the window once
+Qt has painted that view (xml_transfer_window.png). paraview's
 --test-baseline then compares this view with Baseline/xml_transfer.png."""
 import os
 import sys
@@ -123,10 +124,22 @@ def checks(j):
     simple.ResetCamera(view)
     view.CameraParallelProjection = 1
     simple.GetActiveCamera().Zoom(2.4)
+    simple.SetActiveSource(hexes)  # not the last Transform: its box widget would be drawn
     simple.Render(view)
     png = os.path.join(OUT, "xml_transfer_view.png")
     simple.SaveScreenshot(png, view, ImageResolution=[1200, 450])
     check_screenshot(j, png, {"blue (low elevation)": (bluish, 0.02), "red (high elevation)": (reddish, 0.02)})
 
 
-gui_journey.Journey().check_now(checks, window_png=os.path.join(OUT, "xml_transfer_window.png"))
+def grab_and_finish():
+    """The XML's next event: the window grabbed once Qt has painted the arranged view."""
+    journey.failures.pop()
+    journey.check(gui_journey.grab_window(os.path.join(OUT, "xml_transfer_window.png")),
+                  "the application's window is not on the display")
+    journey.write_result()
+
+
+journey = gui_journey.Journey()
+journey.check_now(checks)
+journey.failures.append("the clicks stopped before grab_and_finish() (xml_transfer.xml's last event)")
+journey.write_result()
