@@ -138,7 +138,7 @@ if (HT_BUILD_PLUGIN AND HT_PVPYTHON AND HT_XVFB_RUN)
           journey_${journey}.py)
       set_tests_properties(gui.${journey} PROPERTIES LABELS gui TIMEOUT 400 RESOURCE_LOCK xserver)
     endforeach ()
-    # Journeys 1 and 2 clicked on the real widgets: QtTesting XML played by paraview
+    # Journeys 1, 2 and 3 clicked on the real widgets: QtTesting XML played by paraview
     # --test-script (Testing/GUI/xml_*.xml, run_xml_test.sh), the views compared with the
     # images in Testing/GUI/Baseline (threshold: vtkTesting's image error, 0 when run twice
     # here, 94 with v chosen instead of u).
@@ -148,12 +148,19 @@ if (HT_BUILD_PLUGIN AND HT_PVPYTHON AND HT_XVFB_RUN)
     add_test(NAME gui.xml_morph
       COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/GUI/run_xml_test.sh" "$<TARGET_FILE_DIR:HarmonicTransfer>"
         "${CMAKE_BINARY_DIR}/Testing/Temporary/gui_xml_morph" xml_morph.xml - 10)
+    # Journey 3 clicked: Group Datasets on two Pipeline Browser selections (a click, a
+    # Ctrl+click), HT Structure Transfer's and HT Field Transfer's inputs chosen in their
+    # input dialogs, HT Hex Mesh; the arranged view compared with Baseline/xml_transfer.png
+    # by a <pqcompareview>.
+    add_test(NAME gui.xml_transfer
+      COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/GUI/run_xml_test.sh" "$<TARGET_FILE_DIR:HarmonicTransfer>"
+        "${CMAKE_BINARY_DIR}/Testing/Temporary/gui_xml_transfer" xml_transfer.xml - 10)
     # Journey 4's progress: the status bar's progress bar grabbed while HT Cuboid Map runs
     # from the Apply button.
     add_test(NAME gui.xml_progress
       COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/GUI/run_xml_test.sh" "$<TARGET_FILE_DIR:HarmonicTransfer>"
         "${CMAKE_BINARY_DIR}/Testing/Temporary/gui_xml_progress" xml_progress.xml - 10)
-    set_tests_properties(gui.xml_parameterize gui.xml_morph gui.xml_progress PROPERTIES
+    set_tests_properties(gui.xml_parameterize gui.xml_morph gui.xml_transfer gui.xml_progress PROPERTIES
       LABELS "gui;xml" TIMEOUT 200 RESOURCE_LOCK xserver)
   endif ()
 elseif (HT_BUILD_PLUGIN)
