@@ -13,7 +13,8 @@
 # Baseline/; QtTesting plays on after such a failure, so the log is searched for it).
 # The baselines depend on the filters' results (the map optimization, the checkerboard's
 # cut): after a change that moves them on purpose, look at OUT_DIR's test images
-# (xml_parameterize.png, xml_morph_t0.png, xml_morph_t1.png; *.diff.png: the difference)
+# (xml_parameterize.png, xml_morph_t0.png, xml_morph_t1.png, xml_transfer.png; *.diff.png: the
+# difference)
 # and copy them into Testing/GUI/Baseline.
 set -u
 plugin_dir="$1"
