@@ -338,7 +338,8 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
   report.boundary.foldedAfter = countFoldedBoundaryTriangles(mesh, masks, x);
   // Kept only when it is better: fewer inverted tets plus vertices outside the cuboid.
   const MapQuality repaired = measureMapQuality(mesh, x, &masks);
-  const int foldedInput = countFoldedBoundaryTriangles(mesh, masks, parameter);
+  // The input's folds, on the input's mesh (refinement may have added vertices since).
+  const int foldedInput = countFoldedBoundaryTriangles(originalMesh, originalMasks, parameter);
   const int badBefore = report.invertedBefore + report.flatBefore + report.outsideBefore + foldedInput;
   const int badAfter = repaired.inverted + repaired.flatImage - repaired.flatByConstruction +
     repaired.numericallyFlat + countOutsideCuboid(x, scales) + report.boundary.foldedAfter;
