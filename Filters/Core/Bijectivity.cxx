@@ -137,8 +137,7 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
   if (options.optimizeBoundaryFirst && report.boundary.foldedAfter == 0)
   {
     MapOptimizationOptions surfaceOnly = options.optimization;
-    surfaceOnly.surfaceOnly = true;
-    surfaceOnly.timeLimitSeconds = 0;
+    surfaceOnly.surfaceOnly = true; // within the same time limit as the rounds after it
     stageStart = std::chrono::steady_clock::now();
     ok = optimizeMap(mesh, masks, scales, triangles, patchOfTriangle, x, report.boundaryOptimization,
       surfaceOnly, stage(0.05, 0.1));
@@ -200,12 +199,13 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
     const double timeLimit = options.optimization.timeLimitSeconds;
     const auto withTimeLeft = [&](MapOptimizationOptions o) {
       if (timeLimit > 0)
-        o.timeLimitSeconds = std::max(1e-9, timeLimit - report.optimizeSeconds);
+        o.timeLimitSeconds =
+          std::max(1e-9, timeLimit - report.boundaryOptimizationSeconds - report.optimizeSeconds);
       return o;
     };
     stageStart = std::chrono::steady_clock::now();
     ok = optimizeMap(mesh, masks, scales, triangles, patchOfTriangle, x, report.optimization,
-      untangling, stage(0.1, 0.7));
+      withTimeLeft(untangling), stage(0.1, 0.7));
     report.optimizeSeconds = since(stageStart);
     if (!ok)
       return ok;
