@@ -194,3 +194,25 @@ def check_menu_category(journey, simple, names):
         journey.check(category == MENU_CATEGORY, f"{name} is in menu category {category!r}")
         documentation = prototype.GetDocumentation() if prototype else None
         journey.check(documentation is not None and bool(documentation.GetShortHelp()), f"{name} has no help text")
+
+
+def arrange_transfer_view(simple, view, target, field, hexes):
+    """Journey 3's picture: the target's outline, the field transfer's slice beside it and
+    the hex mesh beside that (shared by the scripted and the clicked journey)."""
+    outline = simple.Show(target, view)
+    outline.SetRepresentationType("Outline")
+    simple.ColorBy(outline, None)
+    outline.AmbientColor = outline.DiffuseColor = [0.5, 0.5, 0.5]
+    shifted = simple.Transform(Input=field)
+    shifted.Transform.Translate = [3.4, 0.0, 0.0]
+    cut = simple.Slice(Input=shifted)
+    cut.SliceType.Origin = [3.4, 0.0, 0.0]
+    cut.SliceType.Normal = [0.0, 0.0, 1.0]
+    simple.ColorBy(simple.Show(cut, view), ("POINTS", "Elevation"))
+    simple.GetColorTransferFunction("Elevation").RescaleTransferFunction(0.0, 1.0)
+    hex_shifted = simple.Transform(Input=hexes)
+    hex_shifted.Transform.Translate = [6.8, 0.0, 0.0]
+    hex_display = simple.Show(hex_shifted, view)
+    hex_display.SetRepresentationType("Surface With Edges")
+    simple.ColorBy(hex_display, ("CELLS", "ScaledJacobian"))
+    simple.GetColorTransferFunction("ScaledJacobian").ApplyPreset("Viridis (matplotlib)", True)

@@ -69,23 +69,7 @@ def journey(j):
         simple.Hide(proxy, view)
     moved = simple.Show(transfer, view)
     simple.ColorBy(moved, ("FIELD", "vtkBlockColors"))
-    outline = simple.Show(simple.OutputPort(target, 0), view)
-    outline.SetRepresentationType("Outline")
-    simple.ColorBy(outline, None)
-    outline.AmbientColor = outline.DiffuseColor = [0.5, 0.5, 0.5]
-    shifted = simple.Transform(Input=field)
-    shifted.Transform.Translate = [3.4, 0.0, 0.0]
-    cut = simple.Slice(Input=shifted)
-    cut.SliceType.Origin = [3.4, 0.0, 0.0]
-    cut.SliceType.Normal = [0.0, 0.0, 1.0]
-    simple.ColorBy(simple.Show(cut, view), ("POINTS", "Elevation"))
-    simple.GetColorTransferFunction("Elevation").RescaleTransferFunction(0.0, 1.0)
-    hex_shifted = simple.Transform(Input=hexes)
-    hex_shifted.Transform.Translate = [6.8, 0.0, 0.0]
-    hex_display = simple.Show(hex_shifted, view)
-    hex_display.SetRepresentationType("Surface With Edges")
-    simple.ColorBy(hex_display, ("CELLS", "ScaledJacobian"))
-    simple.GetColorTransferFunction("ScaledJacobian").ApplyPreset("Viridis (matplotlib)", True)
+    gui_journey.arrange_transfer_view(simple, view, simple.OutputPort(target, 0), field, hexes)
     view.CameraPosition = [3.4, -4.0, 9.0]
     view.CameraFocalPoint = [3.4, 0.0, 0.0]
     view.CameraViewUp = [0.0, 0.0, 1.0]
