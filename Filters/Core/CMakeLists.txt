@@ -1,9 +1,23 @@
 # The VTK-free numerical core: Eigen, TetGen and (optionally) CHOLMOD and hypre only.
-file(GLOB HT_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cxx")
+# One folder per stage of the pipeline (cmake/HTCoreLayers.cmake gives their order; each
+# folder's README.md says what it computes and what it uses), built into one library.
+# Every folder is on the include path: files include each other by bare name.
+include(HTCoreLayers)
+string(REPLACE "|" ";" HT_CORE_FOLDERS "${HT_CORE_LAYERS}")
+set(HT_CORE_SOURCES)
+set(HT_CORE_HEADERS)
+set(HT_CORE_BUILD_INCLUDES)
+foreach (folder IN LISTS HT_CORE_FOLDERS)
+  file(GLOB folder_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cxx")
+  file(GLOB folder_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.h")
+  list(APPEND HT_CORE_SOURCES ${folder_sources})
+  list(APPEND HT_CORE_HEADERS ${folder_headers})
+  list(APPEND HT_CORE_BUILD_INCLUDES "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${folder}>")
+endforeach ()
 add_library(HarmonicTransferCore SHARED ${HT_CORE_SOURCES})
 add_library(HarmonicTransfer::Core ALIAS HarmonicTransferCore)
 target_include_directories(HarmonicTransferCore PUBLIC
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  ${HT_CORE_BUILD_INCLUDES}
   "$<INSTALL_INTERFACE:${HT_INSTALL_INCLUDEDIR}>")
 target_link_libraries(HarmonicTransferCore PUBLIC Eigen3::Eigen PRIVATE TetGen::TetGen ${CMAKE_DL_LIBS})
 # The headers use C++17; consumers of the installed library get it from the target.
@@ -46,7 +60,7 @@ if (HT_USE_CGAL)
   mark_as_advanced(CGAL_INCLUDE_DIR HT_BOOST_INCLUDE_DIR GMP_LIBRARY MPFR_LIBRARY)
   if (CGAL_INCLUDE_DIR AND HT_BOOST_INCLUDE_DIR AND GMP_LIBRARY AND MPFR_LIBRARY)
     message(STATUS "CGAL: ${CGAL_INCLUDE_DIR} (self-intersection repair enabled)")
-    set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/SelfIntersectionRepair.cxx"
+    set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/Surface/SelfIntersectionRepair.cxx"
       PROPERTIES COMPILE_DEFINITIONS HT_HAVE_CGAL)
     target_link_libraries(HarmonicTransferCore PRIVATE "${MPFR_LIBRARY}" "${GMP_LIBRARY}")
   else ()
@@ -55,8 +69,8 @@ if (HT_USE_CGAL)
 endif ()
 
 # Installed for find_package(HarmonicTransfer) (cmake/HTPackageConfig.cmake). The headers
-# include each other by bare name, so they stay together in one folder.
-file(GLOB HT_CORE_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+# include each other by bare name, so they are installed together into one folder (the
+# test core.include_layers keeps their names distinct).
 install(TARGETS HarmonicTransferCore EXPORT HarmonicTransferTargets
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT runtime
   ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT development

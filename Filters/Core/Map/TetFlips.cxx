@@ -1,7 +1,7 @@
 #include "TetFlips.h"
 
 #include "FlatElements.h"
-#include "MapQuality.h"
+#include "Orientation.h"
 
 #include <algorithm>
 #include <array>

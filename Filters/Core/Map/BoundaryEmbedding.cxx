@@ -1,7 +1,7 @@
 #include "BoundaryEmbedding.h"
 
 #include "BoundarySurface.h"
-#include "MapQuality.h"
+#include "Orientation.h"
 
 #include <Eigen/SparseLU>
 

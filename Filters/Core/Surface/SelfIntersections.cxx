@@ -1,6 +1,6 @@
 #include "SelfIntersections.h"
 
-#include "MapQuality.h"
+#include "Orientation.h"
 
 #include <algorithm>
 #include <array>

@@ -1,7 +1,7 @@
 #include "Tetrahedralize.h"
 
-#include "MapQuality.h"
 #include "MemoryEstimate.h"
+#include "Orientation.h"
 #include "SurfaceChecks.h"
 
 #include <tetgen.h>

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "Mesh.h"
+#include "Orientation.h"
 
 #include <vector>
 
@@ -48,8 +49,4 @@ MapQuality measureMapQuality(const TetMesh& source, const Points& image,
   std::vector<signed char>* orientation = nullptr, Eigen::VectorXd* jacobian = nullptr);
 MapQuality measureMapQuality(const TetMesh& source, const Points& image,
   const std::vector<unsigned char>* patchMasks, const MapQualityArrays& arrays);
-
-// Robust sign of the volume of (a,b,c,d): +1 when (b-a).((c-a)x(d-a)) > 0, exact
-// (Shewchuk's adaptive predicate, as used inside TetGen).
-int orientation3d(const double* a, const double* b, const double* c, const double* d);
 }
