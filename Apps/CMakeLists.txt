@@ -1,7 +1,10 @@
-# The pipeline driver shared by the CLI, the benchmark and the pipeline tests.
+# The pipeline driver shared by the CLI, the benchmark and the pipeline tests: option
+# parsing, JSON, the filters run in order, progress, VTK's messages, reading and writing.
 add_library(HarmonicTransferApp STATIC
   CommandLine.cxx
+  FieldData.cxx
   JsonWriter.cxx
+  MessageCollector.cxx
   Pipeline.cxx
   ProgressLine.cxx
   SurfaceIO.cxx)
@@ -18,7 +21,11 @@ target_link_libraries(HarmonicTransferApp PUBLIC
   VTK::IOXML
   VTK::IOLegacy)
 
-add_executable(harmonic-transfer harmonic-transfer.cxx Bench.cxx)
+# main, and one file per command.
+add_executable(harmonic-transfer harmonic-transfer.cxx
+  ParameterizeCommand.cxx
+  TransferCommand.cxx
+  BenchCommand.cxx)
 target_link_libraries(harmonic-transfer PRIVATE HarmonicTransferApp)
 
 # The installed program finds our libraries relative to itself.

@@ -1,7 +1,9 @@
 #include "Pipeline.h"
 
 #include "CubeLayout.h"
+#include "FieldData.h"
 #include "JsonWriter.h"
+#include "MessageCollector.h"
 #include "ProgressLine.h"
 #include "vtkHTAlign.h"
 #include "vtkHTBoundaryPartition.h"
@@ -10,7 +12,6 @@
 #include "vtkHTTetrahedralize.h"
 
 #include "vtkAlgorithm.h"
-#include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -23,55 +24,9 @@
 
 namespace
 {
-// Collects the text of the ErrorEvent/WarningEvent a filter raises, stripped of VTK's
-// "ERROR: In file, line N / vtkClass (0x...): " prefix.
-struct MessageCollector
-{
-  std::vector<std::string> errors, warnings;
-
-  static std::string strip(const char* text)
-  {
-    std::string s = text ? text : "";
-    const size_t marker = s.find("): ");
-    if (marker != std::string::npos)
-      s = s.substr(marker + 3);
-    while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
-      s.pop_back();
-    return s;
-  }
-
-  static void callback(vtkObject*, unsigned long event, void* clientData, void* callData)
-  {
-    auto* self = static_cast<MessageCollector*>(clientData);
-    (event == vtkCommand::ErrorEvent ? self->errors : self->warnings)
-      .push_back(strip(static_cast<const char*>(callData)));
-  }
-
-  void watch(vtkObject* object)
-  {
-    vtkNew<vtkCallbackCommand> command;
-    command->SetCallback(&MessageCollector::callback);
-    command->SetClientData(this);
-    object->AddObserver(vtkCommand::ErrorEvent, command);
-    object->AddObserver(vtkCommand::WarningEvent, command);
-  }
-};
-
 double seconds(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-double field(vtkFieldData* fields, const char* name, int component = 0)
-{
-  vtkDataArray* a = fields->GetArray(name);
-  return a && a->GetNumberOfValues() > component ? a->GetComponent(component / a->GetNumberOfComponents(), component % a->GetNumberOfComponents()) : 0.0;
-}
-
-std::string fieldText(vtkFieldData* fields, const char* name)
-{
-  vtkAbstractArray* a = fields->GetAbstractArray(name);
-  return a && a->GetNumberOfValues() > 0 ? a->GetVariantValue(0).ToString() : std::string();
 }
 }
 
@@ -245,92 +200,92 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.array("patch_triangle_counts", patchCounts);
   json.value("tetgen_switches", fieldText(f, "TetGenSwitches"));
   json.value("solver", fieldText(f, "Solver"));
-  json.value("negative_cotangent_weights", (long long)field(f, "NegativeWeights"));
-  json.value("edges", (long long)field(f, "Edges"));
-  json.value("inverted_tetrahedra", (long long)field(f, "InvertedTetrahedra"));
-  json.value("inverted_before_repair", (long long)field(f, "InvertedBeforeRepair"));
-  json.value("flat_before_repair", (long long)field(f, "FlatBeforeRepair"));
-  json.value("mips_mean_before_repair", field(f, "MeanMIPSBeforeRepair"));
-  json.value("mips_max_before_repair", field(f, "MaxMIPSBeforeRepair"));
-  json.value("min_jacobian_before_repair", field(f, "MinJacobianBeforeRepair"));
-  json.value("repair_applied", field(f, "RepairApplied") != 0);
-  json.value("repair_kept", field(f, "RepairKept") != 0);
-  json.value("bijective", field(f, "Bijective") != 0);
+  json.value("negative_cotangent_weights", (long long)fieldNumber(f, "NegativeWeights"));
+  json.value("edges", (long long)fieldNumber(f, "Edges"));
+  json.value("inverted_tetrahedra", (long long)fieldNumber(f, "InvertedTetrahedra"));
+  json.value("inverted_before_repair", (long long)fieldNumber(f, "InvertedBeforeRepair"));
+  json.value("flat_before_repair", (long long)fieldNumber(f, "FlatBeforeRepair"));
+  json.value("mips_mean_before_repair", fieldNumber(f, "MeanMIPSBeforeRepair"));
+  json.value("mips_max_before_repair", fieldNumber(f, "MaxMIPSBeforeRepair"));
+  json.value("min_jacobian_before_repair", fieldNumber(f, "MinJacobianBeforeRepair"));
+  json.value("repair_applied", fieldNumber(f, "RepairApplied") != 0);
+  json.value("repair_kept", fieldNumber(f, "RepairKept") != 0);
+  json.value("bijective", fieldNumber(f, "Bijective") != 0);
   json.value("map", fieldText(f, "MapKind"));
-  json.value("numerically_flat", (long long)field(f, "NumericallyFlat"));
-  json.value("flat_threshold", field(f, "FlatThreshold"));
+  json.value("numerically_flat", (long long)fieldNumber(f, "NumericallyFlat"));
+  json.value("flat_threshold", fieldNumber(f, "FlatThreshold"));
   // Distortion as ../shared/measure/check_distortion.py counts it (MapQuality.h): of the
   // map written, and of the harmonic map before the optimization.
   const auto distortion = [&](const char* name, const std::string& suffix) {
     json.beginObject(name);
-    json.value("mips_mean", field(f, ("MIPSMean" + suffix).c_str()));
-    json.value("mips_p99", field(f, ("MIPSP99" + suffix).c_str()));
-    json.value("mips_max", field(f, ("MIPSMax" + suffix).c_str()));
-    json.value("volume_ratio_min", field(f, ("VolumeRatioMin" + suffix).c_str()));
-    json.value("volume_ratio_p001", field(f, ("VolumeRatioP001" + suffix).c_str()));
-    json.value("numerically_flat", (long long)field(f, ("NumericallyFlat" + suffix).c_str()));
+    json.value("mips_mean", fieldNumber(f, ("MIPSMean" + suffix).c_str()));
+    json.value("mips_p99", fieldNumber(f, ("MIPSP99" + suffix).c_str()));
+    json.value("mips_max", fieldNumber(f, ("MIPSMax" + suffix).c_str()));
+    json.value("volume_ratio_min", fieldNumber(f, ("VolumeRatioMin" + suffix).c_str()));
+    json.value("volume_ratio_p001", fieldNumber(f, ("VolumeRatioP001" + suffix).c_str()));
+    json.value("numerically_flat", (long long)fieldNumber(f, ("NumericallyFlat" + suffix).c_str()));
     json.endObject();
   };
   distortion("distortion", "");
   distortion("distortion_harmonic", "Harmonic");
-  json.value("optimization_iterations", (long long)field(f, "OptimizationIterations"));
-  json.value("boundary_optimization_iterations", (long long)field(f, "BoundaryOptimizationIterations"));
-  json.value("optimization_timed_out", field(f, "OptimizationTimedOut") != 0);
-  json.value("outside_cuboid_before_repair", (long long)field(f, "OutsideBeforeRepair"));
-  json.value("outside_cuboid", (long long)field(f, "OutsideCuboid"));
-  json.value("folded_boundary_before_repair", (long long)field(f, "FoldedBoundaryBeforeRepair"));
-  json.value("folded_boundary_after_repair", (long long)field(f, "FoldedBoundaryAfterRepair"));
-  json.value("borders_repaired", (long long)field(f, "BordersRepaired"));
-  json.value("repair_iterations", (long long)field(f, "RepairIterations"));
-  json.value("repair_flips", (long long)field(f, "RepairFlips"));
-  json.value("non_positive_before_refinement", (long long)field(f, "NonPositiveBeforeRefinement"));
-  json.value("repair_refine_rounds", (long long)field(f, "RepairRefineRounds"));
-  json.value("repair_refine_rounds_tried", (long long)field(f, "RepairRefineRoundsTried"));
-  json.value("repair_refined_tets", (long long)field(f, "RepairRefinedTets"));
-  json.value("repair_refined_vertices", (long long)field(f, "RepairRefinedVertices"));
-  json.value("flat_tetrahedra", (long long)field(f, "FlatTetrahedra"));
-  json.value("flat_by_construction", (long long)field(f, "FlatByConstruction"));
-  json.value("flat_elements_before_split", (long long)field(f, "FlatElementsBefore"));
-  json.value("forced_folds_before_split", (long long)field(f, "ForcedFoldsBefore"));
-  json.value("flat_split_new_vertices", (long long)field(f, "FlatSplitNewVertices"));
-  json.value("min_jacobian", field(f, "MinJacobian"));
-  json.value("mean_jacobian", field(f, "MeanJacobian"));
-  json.value("mips_min", field(f, "MinMIPS"));
-  json.value("mips_mean", field(f, "MeanMIPS"));
-  json.value("mips_max", field(f, "MaxMIPS"));
-  json.array("scales", { field(f, "Scales", 0), field(f, "Scales", 1), field(f, "Scales", 2) });
-  json.value("orthogonality_energy", field(f, "OrthogonalityEnergy"));
-  json.value("orthogonality_energy_unit_scales", field(f, "OrthogonalityEnergyUnitScales"));
-  json.array("u_range", { field(f, "Range_u", 0), field(f, "Range_u", 1) });
-  json.array("v_range", { field(f, "Range_v", 0), field(f, "Range_v", 1) });
-  json.array("w_range", { field(f, "Range_w", 0), field(f, "Range_w", 1) });
-  json.value("patch_error", field(f, "PatchError"));
-  json.value("closure_error", field(f, "ClosureError"));
-  json.array("residuals", { field(f, "Residual_u"), field(f, "Residual_v"), field(f, "Residual_w") });
-  json.value("layout_corners", (long long)field(f, "LayoutCorners"));
+  json.value("optimization_iterations", (long long)fieldNumber(f, "OptimizationIterations"));
+  json.value("boundary_optimization_iterations", (long long)fieldNumber(f, "BoundaryOptimizationIterations"));
+  json.value("optimization_timed_out", fieldNumber(f, "OptimizationTimedOut") != 0);
+  json.value("outside_cuboid_before_repair", (long long)fieldNumber(f, "OutsideBeforeRepair"));
+  json.value("outside_cuboid", (long long)fieldNumber(f, "OutsideCuboid"));
+  json.value("folded_boundary_before_repair", (long long)fieldNumber(f, "FoldedBoundaryBeforeRepair"));
+  json.value("folded_boundary_after_repair", (long long)fieldNumber(f, "FoldedBoundaryAfterRepair"));
+  json.value("borders_repaired", (long long)fieldNumber(f, "BordersRepaired"));
+  json.value("repair_iterations", (long long)fieldNumber(f, "RepairIterations"));
+  json.value("repair_flips", (long long)fieldNumber(f, "RepairFlips"));
+  json.value("non_positive_before_refinement", (long long)fieldNumber(f, "NonPositiveBeforeRefinement"));
+  json.value("repair_refine_rounds", (long long)fieldNumber(f, "RepairRefineRounds"));
+  json.value("repair_refine_rounds_tried", (long long)fieldNumber(f, "RepairRefineRoundsTried"));
+  json.value("repair_refined_tets", (long long)fieldNumber(f, "RepairRefinedTets"));
+  json.value("repair_refined_vertices", (long long)fieldNumber(f, "RepairRefinedVertices"));
+  json.value("flat_tetrahedra", (long long)fieldNumber(f, "FlatTetrahedra"));
+  json.value("flat_by_construction", (long long)fieldNumber(f, "FlatByConstruction"));
+  json.value("flat_elements_before_split", (long long)fieldNumber(f, "FlatElementsBefore"));
+  json.value("forced_folds_before_split", (long long)fieldNumber(f, "ForcedFoldsBefore"));
+  json.value("flat_split_new_vertices", (long long)fieldNumber(f, "FlatSplitNewVertices"));
+  json.value("min_jacobian", fieldNumber(f, "MinJacobian"));
+  json.value("mean_jacobian", fieldNumber(f, "MeanJacobian"));
+  json.value("mips_min", fieldNumber(f, "MinMIPS"));
+  json.value("mips_mean", fieldNumber(f, "MeanMIPS"));
+  json.value("mips_max", fieldNumber(f, "MaxMIPS"));
+  json.array("scales", { fieldNumber(f, "Scales", 0), fieldNumber(f, "Scales", 1), fieldNumber(f, "Scales", 2) });
+  json.value("orthogonality_energy", fieldNumber(f, "OrthogonalityEnergy"));
+  json.value("orthogonality_energy_unit_scales", fieldNumber(f, "OrthogonalityEnergyUnitScales"));
+  json.array("u_range", { fieldNumber(f, "Range_u", 0), fieldNumber(f, "Range_u", 1) });
+  json.array("v_range", { fieldNumber(f, "Range_v", 0), fieldNumber(f, "Range_v", 1) });
+  json.array("w_range", { fieldNumber(f, "Range_w", 0), fieldNumber(f, "Range_w", 1) });
+  json.value("patch_error", fieldNumber(f, "PatchError"));
+  json.value("closure_error", fieldNumber(f, "ClosureError"));
+  json.array("residuals", { fieldNumber(f, "Residual_u"), fieldNumber(f, "Residual_v"), fieldNumber(f, "Residual_w") });
+  json.value("layout_corners", (long long)fieldNumber(f, "LayoutCorners"));
   {
     // The partition's figures, from the field data of its boundary output.
     vtkFieldData* p = result.patches->GetFieldData();
     json.beginObject("partition");
     json.value("method", fieldText(p, "PartitionMethod"));
-    json.value("valid", field(p, "LayoutValid") == 1.0);
+    json.value("valid", fieldNumber(p, "LayoutValid") == 1.0);
     json.beginObject("rules");
     for (int rule = 0; rule < ht::CubeLayoutRuleCount; ++rule)
     {
       const std::string name = ht::cubeLayoutRuleName(rule);
-      json.value(name, field(p, ("LayoutRule_" + name).c_str()) == 1.0);
+      json.value(name, fieldNumber(p, ("LayoutRule_" + name).c_str()) == 1.0);
     }
     json.endObject();
-    json.value("fidelity", field(p, "PartitionFidelity"));
-    json.value("energy", field(p, "PartitionEnergy"));
-    json.value("border_edges", (long long)field(p, "LayoutBorderEdges"));
-    json.value("corners", (long long)field(p, "LayoutCorners"));
-    json.value("locked_triangles", (long long)field(p, "LockedTriangles"));
+    json.value("fidelity", fieldNumber(p, "PartitionFidelity"));
+    json.value("energy", fieldNumber(p, "PartitionEnergy"));
+    json.value("border_edges", (long long)fieldNumber(p, "LayoutBorderEdges"));
+    json.value("corners", (long long)fieldNumber(p, "LayoutCorners"));
+    json.value("locked_triangles", (long long)fieldNumber(p, "LockedTriangles"));
     std::vector<double> areas, frame;
     for (int patch = 0; patch < ht::PatchCount; ++patch)
-      areas.push_back(field(p, ("PatchArea_" + std::string(ht::patchName(patch))).c_str()));
+      areas.push_back(fieldNumber(p, ("PatchArea_" + std::string(ht::patchName(patch))).c_str()));
     for (int k = 0; k < 9; ++k)
-      frame.push_back(field(p, "PartitionFrame", k));
+      frame.push_back(fieldNumber(p, "PartitionFrame", k));
     json.array("patch_area", areas);
     json.array("frame", frame);
     if (vtkDataArray* turns = p->GetArray("FrameSearchTurns"))
@@ -342,41 +297,41 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
       {
         for (int k = 0; k < 3; ++k)
           turn.push_back(turns->GetComponent(c, k));
-        before.push_back(field(p, "FrameSearchInverted", int(c)));
-        after.push_back(field(p, "FrameSearchRepaired", int(c)));
+        before.push_back(fieldNumber(p, "FrameSearchInverted", int(c)));
+        after.push_back(fieldNumber(p, "FrameSearchRepaired", int(c)));
       }
       json.array("turns_deg", turn);
       json.array("inverted_plus_outside_before_repair", before);
       json.array("inverted_plus_outside_after_repair", after);
-      json.value("choice", (long long)field(p, "FrameSearchChoice"));
-      json.value("seconds", field(p, "FrameSearchSeconds"));
+      json.value("choice", (long long)fieldNumber(p, "FrameSearchChoice"));
+      json.value("seconds", fieldNumber(p, "FrameSearchSeconds"));
       json.endObject();
     }
     json.endObject();
   }
-  json.value("self_intersections_found", (long long)field(f, "SelfIntersectionsFound"));
-  json.value("self_intersections_left", (long long)field(f, "SelfIntersectionsLeft"));
-  json.value("repair_hausdorff_distance", field(f, "RepairHausdorffDistance"));
-  json.value("dropped_components", (long long)field(f, "DroppedComponents"));
+  json.value("self_intersections_found", (long long)fieldNumber(f, "SelfIntersectionsFound"));
+  json.value("self_intersections_left", (long long)fieldNumber(f, "SelfIntersectionsLeft"));
+  json.value("repair_hausdorff_distance", fieldNumber(f, "RepairHausdorffDistance"));
+  json.value("dropped_components", (long long)fieldNumber(f, "DroppedComponents"));
   json.beginObject("timings_s");
   json.value("tetrahedralize", result.secondsTetrahedralize);
   json.value("partition", result.secondsPartition);
-  json.value("partition_labelling", field(result.patches->GetFieldData(), "PartitionLabellingSeconds"));
-  json.value("partition_flat_split", field(result.patches->GetFieldData(), "FlatSplitSeconds"));
-  json.value("assemble", field(f, "AssemblySeconds"));
-  json.value("solve_u", field(f, "SolveSeconds_u"));
-  json.value("solve_v", field(f, "SolveSeconds_v"));
-  json.value("solve_w", field(f, "SolveSeconds_w"));
+  json.value("partition_labelling", fieldNumber(result.patches->GetFieldData(), "PartitionLabellingSeconds"));
+  json.value("partition_flat_split", fieldNumber(result.patches->GetFieldData(), "FlatSplitSeconds"));
+  json.value("assemble", fieldNumber(f, "AssemblySeconds"));
+  json.value("solve_u", fieldNumber(f, "SolveSeconds_u"));
+  json.value("solve_v", fieldNumber(f, "SolveSeconds_v"));
+  json.value("solve_w", fieldNumber(f, "SolveSeconds_w"));
   json.value("forms_stage", result.secondsForms);
-  json.value("scale", field(f, "ScaleSeconds"));
-  json.value("integrate", field(f, "IntegrateSeconds"));
-  json.value("repair", field(f, "RepairSeconds"));
-  json.value("repair_boundary", field(f, "RepairBoundarySeconds"));
-  json.value("repair_boundary_optimize", field(f, "RepairBoundaryOptimizeSeconds"));
-  json.value("repair_follow", field(f, "RepairFollowSeconds"));
-  json.value("repair_flips", field(f, "RepairFlipSeconds"));
-  json.value("repair_refine", field(f, "RepairRefineSeconds"));
-  json.value("repair_optimize", field(f, "OptimizationSeconds"));
+  json.value("scale", fieldNumber(f, "ScaleSeconds"));
+  json.value("integrate", fieldNumber(f, "IntegrateSeconds"));
+  json.value("repair", fieldNumber(f, "RepairSeconds"));
+  json.value("repair_boundary", fieldNumber(f, "RepairBoundarySeconds"));
+  json.value("repair_boundary_optimize", fieldNumber(f, "RepairBoundaryOptimizeSeconds"));
+  json.value("repair_follow", fieldNumber(f, "RepairFollowSeconds"));
+  json.value("repair_flips", fieldNumber(f, "RepairFlipSeconds"));
+  json.value("repair_refine", fieldNumber(f, "RepairRefineSeconds"));
+  json.value("repair_optimize", fieldNumber(f, "OptimizationSeconds"));
   json.value("cuboid_stage", result.secondsCuboid);
   json.value("total", totalSeconds);
   json.endObject();

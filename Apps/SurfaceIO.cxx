@@ -1,15 +1,19 @@
 #include "SurfaceIO.h"
 
+#include "Alignment.h"
 #include "MeshFileScan.h"
+#include "MessageCollector.h"
 #include "ObjText.h"
 #include "SurfaceChecks.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkOBJReader.h"
+#include "vtkIntArray.h"
 #include "vtkPLYReader.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
 #include "vtkSTLReader.h"
@@ -20,6 +24,7 @@
 #include "vtkXMLUnstructuredGridWriter.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -33,39 +38,20 @@ std::string extensionOf(const std::string& path)
   return ext;
 }
 
-// The first error a reader raises, without VTK's "ERROR: In file, line / vtkClass (0x..): ".
-struct ReaderError
-{
-  std::string text;
-  static void callback(vtkObject*, unsigned long, void* self, void* message)
-  {
-    auto* error = static_cast<ReaderError*>(self);
-    std::string line = message ? static_cast<const char*>(message) : "";
-    const size_t marker = line.find("): ");
-    if (marker != std::string::npos)
-      line = line.substr(marker + 3);
-    std::replace(line.begin(), line.end(), '\n', ' ');
-    while (!line.empty() && line.back() == ' ')
-      line.pop_back();
-    if (error->text.empty())
-      error->text = line;
-  }
-};
-
 template <typename Reader>
 vtkSmartPointer<vtkDataObject> run(const std::string& path, std::string& error)
 {
   vtkNew<Reader> reader;
-  ReaderError failure;
-  vtkNew<vtkCallbackCommand> observer;
-  observer->SetCallback(&ReaderError::callback);
-  observer->SetClientData(&failure);
-  reader->AddObserver(vtkCommand::ErrorEvent, observer);
+  MessageCollector messages;
+  messages.watchErrors(reader);
   reader->SetFileName(path.c_str());
   reader->Update();
-  if (!failure.text.empty())
+  if (!messages.errors.empty())
   {
-    error = "the reader failed: " + failure.text;
+    // The first error on one line.
+    std::string line = messages.errors.front();
+    std::replace(line.begin(), line.end(), '\n', ' ');
+    error = "the reader failed: " + line;
     return nullptr;
   }
   return reader->GetOutputDataObject(0);
@@ -246,4 +232,137 @@ bool writeXml(vtkDataObject* data, const std::string& path, std::string& error)
   if (!ok)
     error = "cannot write '" + path + "'";
   return ok != 0;
+}
+
+vtkSmartPointer<vtkPolyData> readLabels(const std::string& path, const char* option,
+  const char* arrayName, vtkPolyData* surface, std::string& error)
+{
+  if (path.size() > 4 && path.substr(path.size() - 4) == ".txt")
+  {
+    std::ifstream in(path);
+    if (!in)
+    {
+      error = "cannot open the " + std::string(option) + " file '" + path + "'";
+      return nullptr;
+    }
+    vtkNew<vtkIntArray> labels;
+    labels->SetName(arrayName);
+    int label;
+    while (in >> label)
+      labels->InsertNextValue(label);
+    if (!in.eof())
+    {
+      error = "the " + std::string(option) + " file '" + path + "' has a non-integer entry after " +
+        std::to_string(labels->GetNumberOfTuples()) + " labels";
+      return nullptr;
+    }
+    if (labels->GetNumberOfTuples() != surface->GetNumberOfCells())
+    {
+      error = "the " + std::string(option) + " file has " +
+        std::to_string(labels->GetNumberOfTuples()) + " labels for " +
+        std::to_string(surface->GetNumberOfCells()) + " input cells";
+      return nullptr;
+    }
+    auto labelled = vtkSmartPointer<vtkPolyData>::New();
+    labelled->ShallowCopy(surface);
+    labelled->GetCellData()->AddArray(labels);
+    return labelled;
+  }
+  vtkSmartPointer<vtkDataObject> data = readMesh(path, error);
+  if (!data)
+    return nullptr;
+  vtkSmartPointer<vtkPolyData> labelled = asSurface(data);
+  if (!labelled->GetCellData()->GetArray(arrayName))
+  {
+    error = "the " + std::string(option) + " file '" + path + "' has no " + arrayName +
+      " cell array";
+    return nullptr;
+  }
+  return labelled;
+}
+
+vtkSmartPointer<vtkPointSet> readLandmarkFile(const std::string& path, std::string& error)
+{
+  if (path.size() > 4 && path.substr(path.size() - 4) == ".csv")
+  {
+    std::ifstream in(path);
+    if (!in)
+    {
+      error = "cannot open the landmark file '" + path + "'";
+      return nullptr;
+    }
+    ht::Points points;
+    const ht::Status ok = ht::readLandmarks(in, "'" + path + "'", points);
+    if (!ok)
+    {
+      error = ok.message;
+      return nullptr;
+    }
+    vtkNew<vtkPoints> vtkpoints;
+    vtkpoints->SetDataTypeToDouble();
+    for (Eigen::Index i = 0; i < points.rows(); ++i)
+      vtkpoints->InsertNextPoint(points(i, 0), points(i, 1), points(i, 2));
+    auto set = vtkSmartPointer<vtkPolyData>::New();
+    set->SetPoints(vtkpoints);
+    return set;
+  }
+  vtkSmartPointer<vtkDataObject> data = readMesh(path, error);
+  auto* points = vtkPointSet::SafeDownCast(data);
+  if (!points)
+  {
+    if (data)
+      error = "the landmark file '" + path + "' holds no points";
+    return nullptr;
+  }
+  return points;
+}
+
+OutputDirectory::OutputDirectory(std::filesystem::path dir)
+  : Dir(std::move(dir))
+{
+}
+
+OutputDirectory::~OutputDirectory()
+{
+  for (const auto& file : this->Pending)
+  {
+    std::error_code ignored;
+    std::filesystem::remove(this->temporary(file), ignored);
+  }
+}
+
+bool OutputDirectory::create(std::string& error)
+{
+  std::error_code code;
+  std::filesystem::create_directories(this->Dir, code);
+  if (code)
+    error = "cannot create the output directory '" + this->Dir.string() + "': " + code.message();
+  return !code;
+}
+
+std::string OutputDirectory::stage(const std::string& file)
+{
+  this->Pending.push_back(file);
+  return this->temporary(file).string();
+}
+
+bool OutputDirectory::commit(std::string& error)
+{
+  for (const auto& file : this->Pending)
+  {
+    std::error_code code;
+    std::filesystem::rename(this->temporary(file), this->Dir / file, code);
+    if (code)
+    {
+      error = "cannot move " + file + " into place: " + code.message();
+      return false;
+    }
+  }
+  this->Pending.clear();
+  return true;
+}
+
+std::filesystem::path OutputDirectory::temporary(const std::string& file) const
+{
+  return this->Dir / ("." + file + ".partial");
 }

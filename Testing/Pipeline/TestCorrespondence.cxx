@@ -1,10 +1,10 @@
 // The transfer's correspondence: the target aligned onto the source before its layout is
 // chosen (vtkHTAlign, Frame = Aligned), and the check of the two frames in the filters
 // that use two cuboid maps. Known answers: a similarity copy, a taper, a quarter turn.
+#include "MessageCollector.h"
 #include "Pipeline.h"
 #include "SurfaceIO.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCleanPolyData.h"
 #include "vtkDataArray.h"
@@ -33,32 +33,6 @@
 
 namespace
 {
-struct Messages
-{
-  std::vector<std::string> errors, warnings;
-  static void callback(vtkObject*, unsigned long event, void* clientData, void* callData)
-  {
-    auto* self = static_cast<Messages*>(clientData);
-    (event == vtkCommand::ErrorEvent ? self->errors : self->warnings)
-      .push_back(callData ? static_cast<const char*>(callData) : "");
-  }
-  void watch(vtkObject* object)
-  {
-    vtkNew<vtkCallbackCommand> command;
-    command->SetCallback(&Messages::callback);
-    command->SetClientData(this);
-    object->AddObserver(vtkCommand::ErrorEvent, command);
-    object->AddObserver(vtkCommand::WarningEvent, command);
-  }
-  bool warned(const std::string& text) const
-  {
-    for (const auto& w : this->warnings)
-      if (w.find(text) != std::string::npos)
-        return true;
-    return false;
-  }
-};
-
 vtkSmartPointer<vtkPolyData> readSurface(const std::string& file)
 {
   std::string error;
@@ -184,7 +158,7 @@ vtkSmartPointer<vtkPolyData> ball(double radius, const Eigen::Vector3d& c)
 }
 
 vtkSmartPointer<vtkPolyData> transfer(vtkUnstructuredGrid* source, vtkUnstructuredGrid* target,
-  vtkPolyData* structure, Messages* messages = nullptr)
+  vtkPolyData* structure, MessageCollector* messages = nullptr)
 {
   vtkNew<vtkHTStructureTransfer> filter;
   if (messages)
@@ -250,7 +224,7 @@ TEST(Correspondence, SimilarityCopyOfTheOwnTetMeshIsExactWithMomentsAndIcp)
   {
     vtkSmartPointer<vtkUnstructuredGrid> targetMap = parameterized(target, true, sourceMap, align);
     ASSERT_NE(targetMap, nullptr);
-    Messages messages;
+    MessageCollector messages;
     vtkSmartPointer<vtkPolyData> moved = transfer(sourceMap, targetMap, structure, &messages);
     const double direct = deviation(itself, asFunction(similarity), moved, "DirectTransfer");
     const double arap = deviation(itself, asFunction(similarity), moved);
@@ -269,7 +243,7 @@ TEST(Correspondence, SimilarityCopyOfTheOwnTetMeshIsExactWithMomentsAndIcp)
   }
   // Without the alignment the check compares the frames as posed: 40 degrees apart.
   vtkSmartPointer<vtkUnstructuredGrid> unaligned = parameterized(target, true);
-  Messages messages;
+  MessageCollector messages;
   vtkSmartPointer<vtkPolyData> moved = transfer(sourceMap, unaligned, structure, &messages);
   std::cout << "none: frame angle " << field(moved, "FrameAngle") << " deg, off by "
             << deviation(itself, asFunction(similarity), moved, "DirectTransfer") / size
@@ -354,7 +328,7 @@ TEST(Correspondence, TaperAndBendAreFollowed)
   vtkSmartPointer<vtkPolyData> structure = ball(0.3, { 0.4, 0.1, 0.0 });
   vtkSmartPointer<vtkUnstructuredGrid> targetMap = parameterized(target, true, sourceMap, vtkHTAlign::Icp);
   ASSERT_NE(targetMap, nullptr);
-  Messages messages;
+  MessageCollector messages;
   vtkSmartPointer<vtkPolyData> moved = transfer(sourceMap, targetMap, structure, &messages);
   const double size = diagonal(targetMap);
   const double off = deviation(structure, taperBend, moved, "DirectTransfer");
@@ -420,7 +394,7 @@ TEST(Correspondence, DisagreeingFramesAreReportedByEveryTwoMapFilter)
   vtkSmartPointer<vtkUnstructuredGrid> turned =
     parameterized(shape, true, nullptr, 0, 2, Eigen::Vector3d(0, 0, 30));
   ASSERT_NE(turned, nullptr);
-  Messages messages;
+  MessageCollector messages;
   vtkSmartPointer<vtkPolyData> moved = transfer(world, turned, ball(0.3, { 0, 0, 0 }), &messages);
   EXPECT_NEAR(field(moved, "FrameAngle"), 30.0, 1e-6);
   EXPECT_TRUE(messages.warned("disagree by 30 degrees")) << (messages.warnings.empty() ? "" : messages.warnings[0]);
@@ -429,7 +403,7 @@ TEST(Correspondence, DisagreeingFramesAreReportedByEveryTwoMapFilter)
   EXPECT_EQ(targetFrame->GetNumberOfComponents(), 9);
   EXPECT_NEAR(targetFrame->GetComponent(0, 0), std::cos(30.0 * EIGEN_PI / 180.0), 1e-9);
 
-  Messages morphMessages;
+  MessageCollector morphMessages;
   vtkNew<vtkHTMorph> morph;
   morphMessages.watch(morph);
   morph->SetInputDataObject(0, world);
@@ -437,7 +411,7 @@ TEST(Correspondence, DisagreeingFramesAreReportedByEveryTwoMapFilter)
   morph->UpdateTimeStep(0.5);
   EXPECT_TRUE(morphMessages.warned("disagree by 30 degrees"));
 
-  Messages fieldMessages;
+  MessageCollector fieldMessages;
   vtkNew<vtkHTFieldTransfer> fields;
   fieldMessages.watch(fields);
   fields->SetInputData(0, world);
@@ -448,7 +422,7 @@ TEST(Correspondence, DisagreeingFramesAreReportedByEveryTwoMapFilter)
   EXPECT_FALSE(turned->GetFieldData()->GetArray("FrameAngle")) << "the input's field data was changed";
 
   // The same frame on both: no warning, angle 0.
-  Messages quiet;
+  MessageCollector quiet;
   moved = transfer(world, world, ball(0.3, { 0, 0, 0 }), &quiet);
   EXPECT_NEAR(field(moved, "FrameAngle"), 0.0, 1e-9);
   EXPECT_FALSE(quiet.warned("disagree"));
@@ -459,7 +433,7 @@ TEST(Correspondence, BadAlignmentInputsAreErrors)
   vtkSmartPointer<vtkUnstructuredGrid> tets = tetrahedralized(readSurface("sphere.vtp"), 600);
   // Frame = Aligned on a mesh that was never aligned.
   {
-    Messages messages;
+    MessageCollector messages;
     vtkNew<vtkHTBoundaryPartition> partition;
     messages.watch(partition);
     partition->SetInputData(0, tets);
@@ -482,7 +456,7 @@ TEST(Correspondence, BadAlignmentInputsAreErrors)
   b->SetPoints(four);
   for (bool given : { false, true })
   {
-    Messages messages;
+    MessageCollector messages;
     vtkNew<vtkHTAlign> align;
     messages.watch(align);
     align->SetInputData(0, tets);
@@ -512,7 +486,7 @@ TEST(Correspondence, MirrorSymmetricShapesWarnThatTheMomentsLeaveTheTurnOpen)
   vtkSmartPointer<vtkUnstructuredGrid> box = tetrahedralized(readSurface("long-box.vtp"), 600);
   vtkSmartPointer<vtkUnstructuredGrid> tets = transformed(box.Get(), squash);
   vtkSmartPointer<vtkUnstructuredGrid> turned = transformed(tets.Get(), similarityCopy());
-  Messages messages;
+  MessageCollector messages;
   vtkNew<vtkHTAlign> align;
   messages.watch(align);
   align->SetInputData(0, turned);

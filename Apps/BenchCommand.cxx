@@ -1,6 +1,9 @@
-#include "Bench.h"
-
+// harmonic-transfer bench: times every stage of the pipeline on one mesh at one size,
+// repeatedly (min and median), TetGen alone as the yardstick, and the transfer when asked;
+// writes the figures as JSON (bench/run.sh, BENCHMARKS.md).
 #include "CommandLine.h"
+#include "Commands.h"
+#include "FieldData.h"
 #include "JsonWriter.h"
 #include "Pipeline.h"
 #include "SurfaceIO.h"
@@ -39,8 +42,7 @@ double median(std::vector<double> v)
 
 double field(vtkDataObject* data, const char* name)
 {
-  vtkDataArray* a = data->GetFieldData()->GetArray(name);
-  return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0) : 0.0;
+  return fieldNumber(data->GetFieldData(), name);
 }
 
 double peakResidentMegabytes()
@@ -76,10 +78,6 @@ int benchCommand(int argc, char** argv)
 {
   CommandLine args({ "input", "target-vertices", "repeat", "output", "structure", "target" }, {});
   std::string error;
-  auto fail = [](const std::string& message) {
-    std::cerr << "harmonic-transfer: error: " << message << "\n";
-    return 1;
-  };
   if (!args.parse(argc, argv, 2, error))
     return fail(error);
   if (!args.has("input") || !args.has("output"))
@@ -103,8 +101,6 @@ int benchCommand(int argc, char** argv)
     ParameterizeResult result;
     if (!parameterize(surface, nullptr, options, result, error))
       return fail(error);
-    vtkFieldData* f = result.volume->GetFieldData();
-    (void)f;
     samples.add("tetrahedralize_stage", result.secondsTetrahedralize);
     samples.add("partition", result.secondsPartition); // the whole filter
     samples.add("partition_labelling", field(result.patches, "PartitionLabellingSeconds"));
