@@ -25,11 +25,6 @@ SetThreads setter()
 }
 }
 
-int blasThreads()
-{
-  return getter() ? getter()() : 0;
-}
-
 ScopedBlasThreads::ScopedBlasThreads(int threads)
 {
   if (!getter() || !setter() || threads < 1)

@@ -7,9 +7,8 @@
 
 namespace ht
 {
-// The BLAS's thread count, or 0 when it cannot be known (not OpenBLAS).
-int blasThreads();
-
+// Sets the BLAS's thread count to threads (at least 1) for the object's lifetime, then
+// restores it.
 class ScopedBlasThreads
 {
 public:

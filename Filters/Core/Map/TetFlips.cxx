@@ -321,7 +321,7 @@ private:
       c.newBad += sign(u_, t) <= 0;
       c.newMin = std::min(c.newMin, signedVolume(u_, t));
     }
-    c.valid = c.newBad < c.oldBad || (options_.tieBreak && c.newBad == c.oldBad && c.newMin > c.oldMin);
+    c.valid = c.newBad < c.oldBad || (c.newBad == c.oldBad && c.newMin > c.oldMin);
     report.refusedByMap += !c.valid;
   }
 

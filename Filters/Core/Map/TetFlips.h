@@ -29,8 +29,9 @@
 //            interior chord, which includes (c)); no new face has three vertices sharing a
 //            mask bit (e).
 //   map      the number of tets that are not positively oriented in parameter space
-//            (exact predicate) falls among the affected tets; with tieBreak, an equal
-//            count with a strictly larger smallest signed parameter volume is accepted too.
+//            (exact predicate) falls among the affected tets, or stays equal with a
+//            strictly larger smallest signed parameter volume (the tie-break; without it
+//            fewer tets come free: docs/decisions.md, section 23).
 // Both keys are monotone (a lexicographic potential over the whole mesh), so the process
 // cannot cycle.
 #pragma once
@@ -47,9 +48,6 @@ struct FlipOptions
   int maxPasses = 20;   // passes over the non-positive tets; a pass without a flip ends
   int maxEdgeRing = 8;  // edge removal up to this many tets around the edge (>= 3)
   double minSourceVolumeRatio = 1e-3;
-  // Accept a flip that keeps the number of non-positive tets but raises the smallest
-  // signed parameter volume among them.
-  bool tieBreak = true;
 };
 
 struct FlipReport

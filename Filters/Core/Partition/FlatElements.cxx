@@ -318,14 +318,6 @@ FlatElementCounts countFlatByConstruction(const Tets& tets, const std::vector<un
   return countFlat(toTets(tets), masks);
 }
 
-std::vector<char> flatByConstructionFlags(const Tets& tets, const std::vector<unsigned char>& masks)
-{
-  std::vector<char> flags(size_t(tets.rows()), 0);
-  for (Eigen::Index t = 0; t < tets.rows(); ++t)
-    flags[size_t(t)] = flatKind(&tets(t, 0), masks) != FlatKind::None;
-  return flags;
-}
-
 ForcedFoldCounts countForcedFolds(const Tets& tets, const std::vector<unsigned char>& masks,
   const Triangles& boundaryTriangles, const std::vector<int>& patchOfTriangle)
 {

@@ -65,9 +65,6 @@ struct FlatElementCounts
 // Counts of (a) and (b) over all tets. tets: #T by 4, indices into masks (#V).
 FlatElementCounts countFlatByConstruction(const Tets& tets, const std::vector<unsigned char>& masks);
 
-// #T flags, 1 for (a) and (b) tets.
-std::vector<char> flatByConstructionFlags(const Tets& tets, const std::vector<unsigned char>& masks);
-
 struct ForcedFoldCounts
 {
   int interiorEdges = 0; // (c)
@@ -91,7 +88,8 @@ struct FlatElementOptions
   // Also split every interior edge joining two boundary vertices (an interior chord) at
   // its midpoint, a new interior vertex. Afterwards every tet has a vertex inside the
   // solid (but for tets whose six edges all lie on the boundary), so a repair that holds
-  // the boundary can move every tet (Bijectivity.h). Adds about 5% vertices (bunny: 356).
+  // the boundary can move every tet (Bijectivity.h). How many vertices it adds:
+  // docs/decisions.md, section 17.
   bool splitInteriorChords = true;
 };
 

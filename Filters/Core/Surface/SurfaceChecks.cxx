@@ -97,31 +97,4 @@ Status checkFiniteCoordinates(const Points& points)
   return Status::failure(std::to_string(bad) + " points have NaN or infinite coordinates, the first point " +
     std::to_string(first) + " (" + value.str() + ")");
 }
-
-Status checkClosedGenusZero(const SurfaceMesh& surface, SurfaceTopology* topology)
-{
-  if (surface.points.rows() == 0 || surface.triangles.rows() == 0)
-    return Status::failure("the surface is empty (no points or no triangles)");
-  if (const Status finite = checkFiniteCoordinates(surface.points); !finite)
-    return Status::failure("the surface: " + finite.message);
-  if (surface.triangles.minCoeff() < 0 || surface.triangles.maxCoeff() >= surface.points.rows())
-    return Status::failure("the surface has triangles with invalid point indices");
-  const SurfaceTopology topo = measureSurfaceTopology(surface);
-  if (topology)
-    *topology = topo;
-  if (topo.boundaryEdges > 0)
-    return Status::failure("the surface is open: " + std::to_string(topo.boundaryEdges) +
-      " boundary edges (a closed surface has none)");
-  if (topo.nonManifoldEdges > 0)
-    return Status::failure("the surface is non-manifold: " + std::to_string(topo.nonManifoldEdges) +
-      " edges are shared by more than two triangles");
-  if (topo.components != 1)
-    return Status::failure("the surface has " + std::to_string(topo.components) +
-      " connected components (one closed surface is needed)");
-  if (topo.eulerCharacteristic != 2)
-    return Status::failure("the surface has genus " + std::to_string((2 - topo.eulerCharacteristic) / 2) +
-      " (Euler characteristic " + std::to_string(topo.eulerCharacteristic) +
-      "); only genus 0 solids map onto a cuboid");
-  return Status::success();
-}
 }

@@ -1,5 +1,7 @@
-// Checks that a triangle surface bounds a solid the method can map: closed,
-// edge-manifold, one component, genus 0, finite coordinates.
+// What decides whether a triangle surface bounds a solid the method can map: its topology
+// (boundary and non-manifold edges, components, Euler characteristic) and whether its
+// coordinates are finite. prepareSurface (SurfacePreparation.h) turns them into the checks,
+// each failing with one line.
 #pragma once
 
 #include "Mesh.h"
@@ -27,8 +29,4 @@ SurfaceTopology measureSurfaceTopology(const SurfaceMesh& surface);
 // coordinates, the first point 5 (x = nan)". The one check of finite coordinates: the
 // CLI's readers, prepareSurface and tetrahedralize all call it.
 Status checkFiniteCoordinates(const Points& points);
-
-// Fails with a one-line message naming the first problem: empty, non-finite
-// coordinates, bad indices, open, non-manifold, several components, genus > 0.
-Status checkClosedGenusZero(const SurfaceMesh& surface, SurfaceTopology* topology = nullptr);
 }
