@@ -1,8 +1,8 @@
 // Cache-friendly renumbering of a tet mesh: vertices along a Morton (Z-order) curve of
 // their positions, tets by their first vertex in that order. TetGen's numbering scatters
 // neighbouring vertices and tets across memory; in this order the stiffness rows, the
-// AMG hierarchy and the gathers of the assembly touch nearby memory. Measured on
-// armadillo (95,792 vertices): hypre u + v + w 20% less CPU time (docs/decisions.md).
+// AMG hierarchy and the gathers of the assembly touch nearby memory (what it saves:
+// docs/decisions.md, section 20, and BENCHMARKS.md, "Morton order").
 #pragma once
 
 #include "Mesh.h"

@@ -59,16 +59,13 @@ struct SolveOptions
 {
   LinearSolver solver = LinearSolver::Automatic;
   // Iterative backends: relative residual ||K_ff x_f - b_f|| / ||b_f|| to reach. Chosen by
-  // its effect on the map (docs/decisions.md, section 21): on armadillo at 95k vertices the
-  // map has edges down to 1e-12 of the unit cube, and the inverted tets before / after the
-  // repair were 3176 / 102 at 1e-8, 2001 / 12 at 1e-10, 1953 / 12 at 1e-11, 1953 / 8 at
-  // 1e-12 and with the direct solve (CHOLMOD). 1e-12 costs 30 PCG iterations instead of 24.
+  // its effect on the map, not the residual: the loosest tolerance whose map has the
+  // direct solve's inverted tets on every real mesh (docs/decisions.md, section 22).
   double tolerance = 1e-12;
   int maxIterations = 200; // Hypre's PCG
   int maxIterationsCG = 20000; // EigenCG (Jacobi needs hundreds to thousands)
-  // Automatic picks Hypre from this many free vertices on. Measured (CPU s per solve,
-  // hypre / CHOLMOD / Eigen LDLT): 5.5k vertices 0.018 / 0.031 / 0.025, 11k 0.04 / 0.11 /
-  // 0.28, 93k 0.44 / 0.86 / 3.2, 297k 2.3 / 17 / -. Smaller systems stay direct (exact, ms).
+  // Automatic picks Hypre from this many free vertices on; smaller systems stay direct
+  // (exact, milliseconds). Where the backends cross: docs/decisions.md, section 20.
   int hypreMinFreeVertices = 5000;
   AmgOptions amg;
 };

@@ -6,7 +6,8 @@
 // patch vertex keeps two free coordinates (its position in the face), a vertex on a patch
 // border keeps one (its position along the cuboid edge) and a corner none. The harmonic
 // solve leaves those free coordinates to the natural boundary condition, and nothing
-// makes them one to one: on bunny 488 boundary triangles fold inside their face.
+// makes them one to one: on the real meshes hundreds of boundary triangles fold inside
+// their face (docs/decisions.md, section 17).
 //
 //   1. Borders. Each of the 12 patch borders is a path of boundary edges between two
 //      corners. Where its free coordinate is not strictly monotone from 0 to the scale

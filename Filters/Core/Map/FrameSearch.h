@@ -2,10 +2,9 @@
 // made one to one (docs/decisions.md, "Frame search").
 //
 // The layout follows the frame's axes (BoundaryPartition.h), and the frame decides more
-// than any other option how much the harmonic map folds: fandisk, a CAD part with deep
-// channels, folds in 2,639 tets along its principal axes and in 37 to 4,243 along turned
-// frames, and the repair leaves 1,106 against 0. So the search tries the base frame and
-// turns of it, and for each:
+// than any other option how much the harmonic map folds (fandisk's frames:
+// docs/decisions.md, section 21). So the search tries the base frame and turns of it, and
+// for each:
 //   1. partitions the boundary (partitionByDominantNormal), splits the flat elements (on a
 //      copy of the mesh), solves the three harmonic forms and integrates the cuboid map;
 //   2. counts its inverted tets (flat by construction excluded) and vertices outside the

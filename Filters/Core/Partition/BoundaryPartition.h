@@ -56,7 +56,7 @@ struct PartitionOptions
   // energy (at every stage: guide, sweeps, descents) uses the triangle normals diffused over
   // about this distance instead of the triangle normals, so that bumps, scales and the
   // sides of limbs do not pull the borders around and each patch stays a compact region
-  // (armadillo: 1.6k border edges instead of 4.3k, no strips along the limbs). 0 uses the
+  // (what it changed per mesh: docs/decisions.md, section 19). 0 uses the
   // triangle normals. The diffusion is blocked across creases whose dihedral dot product
   // n_t . n_s falls well below 1 - creaseWidth (evocube's exp(-((dot - 1) / w)^2 / 2)), so a
   // CAD part keeps its borders on its sharp edges; creaseWidth <= 0 diffuses across them.
@@ -124,7 +124,7 @@ double partitionFidelity(const SurfaceMesh& surface, const Eigen::Matrix3d& fram
 // layout unless the surface is very coarse or the locks cannot be met; otherwise
 // layout.failedRule says, for each candidate, which rule failed and where, and
 // patchOfTriangle holds the step-2 labels. Never throws. About O(F log F) plus one sparse
-// Cholesky solve on the dual graph; about 0.6 s for 86k triangles.
+// Cholesky solve on the dual graph (times per mesh: docs/decisions.md, section 19).
 PartitionResult partitionByDominantNormal(const SurfaceMesh& surface,
   const Eigen::Matrix3d& frame, const PartitionOptions& options = {});
 }
