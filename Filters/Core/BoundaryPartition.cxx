@@ -10,6 +10,8 @@
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -749,6 +751,10 @@ PartitionResult partitionByDominantNormal(const SurfaceMesh& surface,
   // is still checked, in the order of energy, and the first valid one is kept.
   std::stable_sort(candidates.begin(), candidates.end(),
     [](const Candidate& a, const Candidate& b) { return a.energy < b.energy; });
+  // HT_PARTITION_TRACE: each candidate's energy and why the others were dropped.
+  if (std::getenv("HT_PARTITION_TRACE"))
+    for (const Candidate& candidate : candidates)
+      std::fprintf(stderr, "partition candidate %s: energy %.6g\n", candidate.method.c_str(), candidate.energy);
   for (Candidate& candidate : candidates)
   {
     const CubeLayoutReport check = checkCubeLayout(surface, mesh.twin, candidate.labels);
@@ -762,6 +768,8 @@ PartitionResult partitionByDominantNormal(const SurfaceMesh& surface,
     result.method = candidate.method;
     break;
   }
+  if (std::getenv("HT_PARTITION_TRACE") && !problems.empty())
+    std::fprintf(stderr, "partition candidates dropped: %s\n", problems.c_str());
   if (result.patchOfTriangle.empty())
   {
     result.method = "dominant normal";

@@ -129,12 +129,55 @@ void addBall(const PartitionMesh& mesh, const std::vector<char>& allowed, int se
   }
 }
 
+// Fills every hole of region (an edge-connected set of triangles) but the exterior, the
+// one of largest area, when the hole holds only allowed triangles none of them locked to
+// another label. Returns the projected area onto the plane normal to direction of the disk
+// that the exterior's loop bounds (region and every other hole, fillable or not): minus
+// the exterior's sum of area_t n_t . direction, the surface being closed.
+double fillHoles(const PartitionMesh& mesh, const PartitionCosts& costs, int label,
+  const Eigen::Vector3d& direction, const std::vector<char>& allowed, std::vector<char>& region)
+{
+  const int triangleCount = mesh.triangleCount;
+  std::vector<char> outside(static_cast<size_t>(triangleCount), 0);
+  for (int t = 0; t < triangleCount; ++t)
+    outside[t] = !region[t];
+  std::vector<int> component;
+  const int holes = triangleComponents(mesh, outside, component);
+  if (holes == 0)
+    return 0;
+  std::vector<double> holeArea(static_cast<size_t>(holes), 0);
+  std::vector<char> fillable(static_cast<size_t>(holes), 1);
+  for (int t = 0; t < triangleCount; ++t)
+    if (component[t] >= 0)
+    {
+      holeArea[component[t]] += mesh.area[t];
+      if (!allowed[t] || lockedToOther(costs, t, label))
+        fillable[component[t]] = 0;
+    }
+  const int exterior = int(std::max_element(holeArea.begin(), holeArea.end()) - holeArea.begin());
+  double projected = 0;
+  for (int t = 0; t < triangleCount; ++t)
+    if (component[t] == exterior)
+      projected -= mesh.area[t] * mesh.normal.row(t).dot(direction);
+    else if (component[t] >= 0 && fillable[component[t]])
+      region[t] = 1;
+  return projected;
+}
+
 // The region a cap may grow in: among the allowed triangles that have label in the guide
-// or fit it nearly as well (CapSlack), the largest edge-connected region (the one with most
-// triangles locked to label, if any are), with every hole filled that holds only allowed
-// triangles. Empty when there is no such triangle.
+// or fit it nearly as well (CapSlack), an edge-connected region with every hole but the
+// largest filled where it holds only allowed triangles. Of the regions, the one with most
+// triangles locked to label (if any are), then the one whose filled region faces the
+// label's direction d most: the largest projected area onto the face's plane, the sum of
+// area_t n_t . d. A disk's projected area depends only on its border loop, so a ring of
+// the guide's label around a neck or a limb, filled up to the far side, projects to no
+// more than the neck's section, and the cap goes where the shape ends along d (the far
+// end of a dumbbell, not the side of the near ball that faces the neck); on a shape
+// without necks this is the region of largest area, as it was before. Empty when there is
+// no such triangle.
 std::vector<char> capRegion(const PartitionMesh& mesh, const PartitionCosts& costs,
-  const std::vector<int>& guide, int label, const std::vector<char>& allowed)
+  const std::vector<int>& guide, int label, const Eigen::Vector3d& direction,
+  const std::vector<char>& allowed)
 {
   const int triangleCount = mesh.triangleCount;
   std::vector<char> member(static_cast<size_t>(triangleCount), 0);
@@ -159,30 +202,24 @@ std::vector<char> capRegion(const PartitionMesh& mesh, const PartitionCosts& cos
       if (lockedTo(costs, t, label))
         lockedArea[component[t]] += mesh.area[t];
     }
-  int chosen = 0;
-  for (int c = 1; c < components; ++c)
-    if (std::make_pair(lockedArea[c], area[c]) > std::make_pair(lockedArea[chosen], area[chosen]))
-      chosen = c;
-  for (int t = 0; t < triangleCount; ++t)
-    region[t] = component[t] == chosen;
-
-  std::vector<char> outside(static_cast<size_t>(triangleCount), 0);
-  for (int t = 0; t < triangleCount; ++t)
-    outside[t] = !region[t];
-  const int holes = triangleComponents(mesh, outside, component);
-  std::vector<double> holeArea(static_cast<size_t>(holes), 0);
-  std::vector<char> fillable(static_cast<size_t>(holes), 1);
-  for (int t = 0; t < triangleCount; ++t)
-    if (component[t] >= 0)
+  // Fragments (below 1/20 of the largest region's area) are not weighed.
+  const double largest = *std::max_element(area.begin(), area.end());
+  double bestLocked = -1, bestProjected = -std::numeric_limits<double>::infinity();
+  for (int c = 0; c < components; ++c)
+  {
+    if (area[c] < largest / 20 || lockedArea[c] < bestLocked)
+      continue;
+    std::vector<char> filled(static_cast<size_t>(triangleCount), 0);
+    for (int t = 0; t < triangleCount; ++t)
+      filled[t] = component[t] == c;
+    const double projected = fillHoles(mesh, costs, label, direction, allowed, filled);
+    if (lockedArea[c] > bestLocked || projected > bestProjected)
     {
-      holeArea[component[t]] += mesh.area[t];
-      if (!allowed[t] || lockedToOther(costs, t, label))
-        fillable[component[t]] = 0;
+      bestLocked = lockedArea[c];
+      bestProjected = projected;
+      region = std::move(filled);
     }
-  const int exterior = int(std::max_element(holeArea.begin(), holeArea.end()) - holeArea.begin());
-  for (int t = 0; t < triangleCount; ++t)
-    if (component[t] >= 0 && component[t] != exterior && fillable[component[t]])
-      region[t] = 1;
+  }
   return region;
 }
 
@@ -236,9 +273,10 @@ std::vector<char> growDisk(const PartitionMesh& mesh, const std::vector<char>& r
 // A grown cap of label: inside the guide's region where it has one of at least
 // MinimumCapTriangles triangles, else around the allowed triangle of least cost.
 std::vector<char> growCap(const PartitionMesh& mesh, const PartitionCosts& costs,
-  const std::vector<int>& guide, int label, const std::vector<char>& allowed)
+  const std::vector<int>& guide, int label, const Eigen::Vector3d& direction,
+  const std::vector<char>& allowed)
 {
-  std::vector<char> region = capRegion(mesh, costs, guide, label, allowed);
+  std::vector<char> region = capRegion(mesh, costs, guide, label, direction, allowed);
   int seed = deepestTriangle(mesh, region);
   if (std::count(region.begin(), region.end(), 1) < MinimumCapTriangles)
   {
@@ -745,7 +783,8 @@ Status sweepLayout(const PartitionMesh& mesh, const PartitionCosts& costs,
 
   // The caps.
   std::vector<char> allowed(static_cast<size_t>(triangleCount), 1);
-  std::vector<char> top = growCap(mesh, costs, guide, topLabel, allowed);
+  const Eigen::Vector3d up = frame.row(axis).transpose();
+  std::vector<char> top = growCap(mesh, costs, guide, topLabel, up, allowed);
   fillBays(mesh, costs, topLabel, top, std::vector<char>(size_t(triangleCount), 0));
   std::vector<char> touchesTop(static_cast<size_t>(vertexCount), 0);
   for (int t = 0; t < triangleCount; ++t)
@@ -755,7 +794,7 @@ Status sweepLayout(const PartitionMesh& mesh, const PartitionCosts& costs,
   for (int t = 0; t < triangleCount; ++t)
     allowed[t] = !(touchesTop[mesh.vertex(t, 0)] || touchesTop[mesh.vertex(t, 1)] ||
       touchesTop[mesh.vertex(t, 2)]);
-  std::vector<char> bottom = growCap(mesh, costs, guide, bottomLabel, allowed);
+  std::vector<char> bottom = growCap(mesh, costs, guide, bottomLabel, -up, allowed);
   fillBays(mesh, costs, bottomLabel, bottom, top);
   if (std::count(bottom.begin(), bottom.end(), 1) == 0)
     return Status::failure(where + "no room for the '" + std::string(patchName(bottomLabel)) +

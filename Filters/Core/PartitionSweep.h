@@ -14,8 +14,11 @@ namespace ht
 //
 // Builds the layout as a sweep along the axis:
 //   1. the cap "+axis" (patch 2 axis) is a disk grown triangle by triangle, each addition
-//      meeting the disk in one arc of its boundary, inside the largest region of triangles
-//      that the guide gives that label or that fit it nearly as well, its holes filled;
+//      meeting the disk in one arc of its boundary, inside a region of triangles that the
+//      guide gives that label or that fit it nearly as well, its holes filled: of those
+//      regions, the one whose disk (the region with every hole but the largest) has the
+//      largest projected area onto the face's plane, so that a ring of the label around a
+//      neck (a dumbbell's near ball) loses to the shape's end along +axis;
 //      bays of the rest cut off by an edge between two of its border vertices join it;
 //   2. the cap "-axis" is grown the same way among the triangles that share no vertex with
 //      the first cap;

@@ -705,4 +705,113 @@ TEST(CubeLayoutPartition, FidelityOfLabellings)
   });
   EXPECT_NEAR(ht::partitionFidelity(cube, identity, topAsFront), 1.0 / 6, 1e-12);
 }
+
+// A dumbbell: two balls (radii 0.5 and 0.45, centres at -0.9 and 0.9 on its axis) joined
+// by a neck of radius 0.12, a surface of revolution made from an icosphere (each vertex
+// moved to the profile point at its polar angle's share of the profile's arc length),
+// turned by rotation.
+SurfaceMesh dumbbell(const Eigen::Matrix3d& rotation)
+{
+  const auto radius = [](double x) { // smooth maximum of the balls' and the neck's radii
+    const double a = std::sqrt(std::max(0.0, 0.25 - (x + 0.9) * (x + 0.9)));
+    const double b = std::sqrt(std::max(0.0, 0.2025 - (x - 0.9) * (x - 0.9)));
+    const double k = 0.04;
+    double r = 0.12;
+    for (const double s : { a, b })
+    {
+      const double h = std::clamp(0.5 + 0.5 * (s - r) / k, 0.0, 1.0);
+      r = s * h + r * (1 - h) + k * h * (1 - h);
+    }
+    return (x <= -1.4 || x >= 1.35) ? 0.0 : r;
+  };
+  constexpr int Samples = 4000;
+  std::vector<double> xs(Samples + 1), rs(Samples + 1), length(Samples + 1, 0.0);
+  for (int i = 0; i <= Samples; ++i)
+  {
+    xs[size_t(i)] = -1.4 + 2.75 * i / Samples;
+    rs[size_t(i)] = radius(xs[size_t(i)]);
+    if (i > 0)
+      length[size_t(i)] = length[size_t(i - 1)] +
+        std::hypot(xs[size_t(i)] - xs[size_t(i - 1)], rs[size_t(i)] - rs[size_t(i - 1)]);
+  }
+  SurfaceMesh mesh = ht::testing::icosphere(4);
+  for (Eigen::Index v = 0; v < mesh.points.rows(); ++v)
+  {
+    const Eigen::Vector3d p = mesh.points.row(v).transpose();
+    const double polar = std::acos(std::clamp(-p.x(), -1.0, 1.0)); // 0 at the -x pole
+    const double target = polar / M_PI * length.back();
+    const size_t i = size_t(std::lower_bound(length.begin(), length.end(), target) - length.begin());
+    const size_t j = std::max<size_t>(i, 1);
+    const double t = (target - length[j - 1]) / std::max(length[j] - length[j - 1], 1e-300);
+    const double x = xs[j - 1] + t * (xs[j] - xs[j - 1]), r = rs[j - 1] + t * (rs[j] - rs[j - 1]);
+    const double around = std::hypot(p.y(), p.z());
+    const Eigen::Vector3d q(x, around > 0 ? r * p.y() / around : 0.0, around > 0 ? r * p.z() / around : 0.0);
+    mesh.points.row(v) = (rotation * q).transpose();
+  }
+  return mesh;
+}
+
+// The cube along a dumbbell: its two caps at the balls' far ends and four sides that run
+// along the neck, for any turn of it, from the sweep along its axis and from the whole
+// partition. The guide's label facing the neck makes a ring on the near side of each
+// ball; a cap grown in the largest region of that label (the ring, its far side filled)
+// took a whole ball and left the neck inside one patch, whose map the boundary embedding
+// could not keep one to one (bench/make_unseen_shapes.py's dumbbell: 2,997 folded
+// triangles).
+TEST(CubeLayoutPartition, DumbbellGetsItsCapsAtTheEndsAndItsSidesAlongTheNeck)
+{
+  for (const Eigen::Matrix3d& rotation :
+    { Eigen::Matrix3d(Eigen::Matrix3d::Identity()),
+      Eigen::Matrix3d(Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -0.8, 0.5).normalized())),
+      Eigen::Matrix3d(Eigen::AngleAxisd(2.4, Eigen::Vector3d(-0.6, 0.2, 0.7).normalized())) })
+  {
+    const SurfaceMesh surface = dumbbell(rotation);
+    const Eigen::Vector3d axis = rotation.col(0);
+    const Eigen::Matrix3d frame = ht::principalAxesFrame(surface);
+    int along = 0;
+    (frame * axis).cwiseAbs().maxCoeff(&along);
+    ASSERT_NEAR(std::abs(frame.row(along).dot(axis)), 1.0, 1e-6) << frame;
+    const auto expectAlongTheAxis = [&](const std::vector<int>& labels, const std::string& what) {
+      std::array<double, ht::PatchCount> least, most;
+      least.fill(1e300);
+      most.fill(-1e300);
+      for (Eigen::Index t = 0; t < surface.triangles.rows(); ++t)
+      {
+        const Eigen::Vector3d centroid = (surface.points.row(surface.triangles(t, 0)) +
+          surface.points.row(surface.triangles(t, 1)) + surface.points.row(surface.triangles(t, 2)))
+          .transpose() / 3;
+        const size_t patch = size_t(labels[size_t(t)]);
+        least[patch] = std::min(least[patch], centroid.dot(axis));
+        most[patch] = std::max(most[patch], centroid.dot(axis));
+      }
+      for (int patch = 0; patch < ht::PatchCount; ++patch)
+        if (patch / 2 == along) // a cap: beyond its ball's centre
+          EXPECT_TRUE(least[size_t(patch)] > 0.9 || most[size_t(patch)] < -0.9)
+            << what << ": " << ht::patchName(patch) << " spans " << least[size_t(patch)] << " .. "
+            << most[size_t(patch)] << " along the axis";
+        else // a side: from one ball over the neck to the other
+          EXPECT_TRUE(least[size_t(patch)] < -0.9 && most[size_t(patch)] > 0.9)
+            << what << ": " << ht::patchName(patch) << " spans " << least[size_t(patch)] << " .. "
+            << most[size_t(patch)] << " along the axis";
+    };
+
+    ht::PartitionMesh mesh;
+    ASSERT_TRUE(ht::buildPartitionMesh(surface, mesh));
+    const ht::PartitionCosts costs = ht::partitionCosts(mesh, frame, 0.5, {});
+    std::vector<int> guide(size_t(mesh.triangleCount)), labels;
+    for (int t = 0; t < mesh.triangleCount; ++t)
+    {
+      const double* cost = &costs.labelCost[size_t(ht::PatchCount) * t];
+      guide[size_t(t)] = int(std::min_element(cost, cost + ht::PatchCount) - cost);
+    }
+    const ht::Status built = ht::sweepLayout(mesh, costs, frame, guide, along, labels);
+    ASSERT_TRUE(built) << built.message;
+    ASSERT_TRUE(ht::checkCubeLayout(surface, labels).valid);
+    expectAlongTheAxis(labels, "the sweep along the axis");
+
+    const ht::PartitionResult result = ht::partitionByDominantNormal(surface, frame);
+    ASSERT_TRUE(result.layout.valid) << result.layout.failedRule;
+    expectAlongTheAxis(result.patchOfTriangle, "the partition");
+  }
+}
 }
