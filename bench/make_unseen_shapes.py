@@ -3,10 +3,12 @@
 - each mesh of ../shared/data turned by a random rotation (seeded: the same every run);
 - bunny, spot, max-planck and mannequin bent, tapered and twisted (smooth deformations
   of the normalized shape, amounts below);
-- three implicit shapes made here: a body with five limbs of different lengths (the
-  protrusions the harmonic map squeezes), a dumbbell with a thin neck, and a bent slab;
-  each is the zero level set of a smooth union of capsules, extracted by flying edges
-  and decimated with its topology kept.
+- implicit shapes made here: a body with five limbs of different lengths (the
+  protrusions the harmonic map squeezes), a dumbbell with a thin neck (also turned by a
+  random rotation), a bent slab, a bone (a thin shaft along a diagonal with knobbed ends),
+  a peanut, a chain of three balls on a thin rod and an elbow of two capsules; each is
+  the zero level set of a smooth union of capsules, extracted by flying edges and
+  decimated with its topology kept.
 
 Run with /usr/bin/python3 (it sees ParaView's VTK):
     /usr/bin/python3 bench/make_unseen_shapes.py OUTDIR [SEED]
@@ -169,7 +171,18 @@ def implicit_shapes():
                 ((-0.9, 0, 0), (0.9, 0, 0), 0.12)]
     slab = [((-1.1 + 0.22 * i, 0.25 * math.sin(0.22 * i * 1.6), -0.5), (-1.1 + 0.22 * i, 0.25 * math.sin(0.22 * i * 1.6), 0.5), 0.12)
             for i in range(11)]
-    return {"limbs": limbs, "dumbbell": dumbbell, "slab": slab}
+    d = np.array((1, 0.5, 0.3)) / np.linalg.norm((1, 0.5, 0.3))
+    e = np.cross(d, (0, 0, 1))
+    e /= np.linalg.norm(e)
+    ball = lambda c, r: (tuple(c), tuple(c), r)  # noqa: E731
+    bone = [(tuple(-0.95 * d), tuple(0.95 * d), 0.11), ball(-1.05 * d + 0.12 * e, 0.22),
+            ball(-1.05 * d - 0.12 * e, 0.22), ball(1.05 * d, 0.26), ball(1.1 * d + 0.15 * e, 0.16)]
+    peanut = [ball((-0.45, 0, 0), 0.55), ball((0.45, 0.05, 0), 0.5)]
+    chain = [ball((-1.0, 0, 0), 0.33), ball((0, 0, 0), 0.33), ball((1.0, 0, 0), 0.33),
+             ((-1.0, 0, 0), (1.0, 0, 0), 0.1)]
+    elbow = [((-0.9, -0.6, 0), (0.5, -0.6, 0), 0.25), ((0.5, -0.6, 0), (0.5, 0.9, 0), 0.25)]
+    return {"limbs": limbs, "dumbbell": dumbbell, "slab": slab, "bone": bone, "peanut": peanut,
+            "chain": chain, "elbow": elbow}
 
 
 def main():
@@ -192,6 +205,9 @@ def main():
                 shapes[f"{mesh}-{name}"] = with_points(poly, deform(xyz))
     for name, capsules in implicit_shapes().items():
         shapes[name] = implicit_surface(capsules)
+    # Drawn after the meshes' rotations, so those stay what they were before this shape.
+    xyz = vtk_to_numpy(shapes["dumbbell"].GetPoints().GetData()).astype(np.float64)
+    shapes["dumbbell-turned"] = with_points(shapes["dumbbell"], xyz @ random_rotation(rng).T)
     for name, poly in shapes.items():
         write(poly, os.path.join(out, name + ".obj"))
         print(name, poly.GetNumberOfPoints(), poly.GetNumberOfCells())
