@@ -291,11 +291,10 @@ double secondsSince(std::chrono::steady_clock::time_point start)
 class Optimizer
 {
 public:
-  // holdBoundary: every boundary vertex (mask != 0) fixed, not only its face coordinates.
   // surfaceOnly: no tets in the energy and the interior vertices fixed (the boundary's own
   // map on the cuboid's faces, its triangles the only terms).
   Optimizer(const TetMesh& mesh, const std::vector<unsigned char>& masks, const Eigen::Vector3d& scales,
-    const MapOptimizationOptions& options, bool holdBoundary, bool surfaceOnly = false)
+    const MapOptimizationOptions& options, bool surfaceOnly = false)
     : mesh_(mesh), options_(options), n_(mesh.points.rows())
   {
     const Eigen::Index T = mesh.tets.rows();
@@ -337,7 +336,7 @@ public:
     dof_.assign(size_t(3 * n_), -1);
     for (Eigen::Index i = 0; i < n_; ++i)
       for (int k = 0; k < 3; ++k)
-        if (!((masks[size_t(i)] >> (2 * k)) & 3u) && !(holdBoundary && masks[size_t(i)]) &&
+        if (!((masks[size_t(i)] >> (2 * k)) & 3u) &&
           !(surfaceOnly && !masks[size_t(i)]))
           dof_[size_t(3 * i + k)] = freeCount_++;
   }
@@ -766,7 +765,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
 
   // The phases of the header. The energy with the boundary sliding (its triangles in it)
   // is the one reported before and after.
-  Optimizer sliding(mesh, masks, scales, options, false);
+  Optimizer sliding(mesh, masks, scales, options);
   sliding.setTriangles(mesh.points, boundaryTriangles, patchOfTriangle, scales, options.boundaryWeight);
   report.tets = sliding.termCount();
   report.excludedTets = sliding.excludedCount();
@@ -966,10 +965,12 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       // stuck in this setting (e.g. a tet whose fold only the boundary can undo).
       // Progress: fewer non-positive tets, or a step that lowered the energy by a good
       // share (a squeezed boundary relaxing before the tets can follow), or a full Newton
-      // step that changed the tangle while eps falls (a squeezed solid relaxing: its count
-      // rises for a while before it falls; armadillo's limbs). A tangle that no step
-      // changes (tets whose det only follows eps down) is not progress.
-      const bool moving = accepted && alpha == 1 && eps > 0 && nonPositive != previousNonPositive;
+      // step that changed the tangle while eps falls and it is more than twice the fewest
+      // seen (a squeezed solid relaxing: its count rises for a while before it falls;
+      // armadillo's limbs, 6x). A tangle that no step changes (tets whose det only follows
+      // eps down), or one that flickers near its fewest (2, 3, 2 tets), is not progress.
+      const bool moving = accepted && alpha == 1 && eps > 0 && nonPositive != previousNonPositive &&
+        nonPositive > 2 * fewest;
       previousNonPositive = nonPositive;
       if (nonPositive < fewest || moving ||
         (accepted && (before - after) > options.progressDecrease * std::abs(before)))
@@ -1014,7 +1015,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
   {
     // The boundary's map alone: its triangles' barrier energy (eps = 0) from the one-to-one
     // start, the interior where it is; the line search keeps every triangle positive.
-    Optimizer surface(mesh, masks, scales, options, false, true);
+    Optimizer surface(mesh, masks, scales, options, true);
     surface.setTriangles(mesh.points, boundaryTriangles, patchOfTriangle, scales, 1.0);
     report.tets = 0;
     report.freeVariables = surface.freeCount();
@@ -1033,20 +1034,13 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
         report.energyBefore, report.energyAfter, report.seconds);
     return Status::success();
   }
-  if (report.iterationsToUntangle < 0 && options.holdBoundaryFirst)
-  {
-    Optimizer held(mesh, masks, scales, options, true);
-    const Status ok = run(held, -1, true, 0.0, 0.4);
-    if (!ok)
-      return ok;
-  }
   {
     int nonPositive = 0;
     sliding.energy(x, 0.0, &minDet, &nonPositive);
     if (nonPositive > 0 || !(minDet > 0))
     {
       // Untangling with the boundary sliding (the line search keeps it one to one).
-      const Status ok = run(sliding, -1, true, 0.4, 0.6);
+      const Status ok = run(sliding, -1, true, 0.0, 0.6);
       if (!ok)
         return ok;
       sliding.energy(x, 0.0, &minDet, &nonPositive);

@@ -40,10 +40,10 @@
 // eps_0 makes chi(D_0, eps_0) = initialChi; after each Newton step sigma = max(1 -
 // E_after / E_before, s), mu = (1 - sigma) chi(D, eps), eps = 2 sqrt(mu (mu - D)) when
 // D < mu (chi(D, eps) = mu then), else 0; s starts at minimumSigma, doubles after each
-// full step (up to 0.3) and falls back after a shortened one. The boundary slides (with
-// holdBoundaryFirst it is held first, then slides where tets stay inverted). It ends when
-// no tet is non-positive, or after stallIterations steps without progress (fewer
-// non-positive tets, or a relative energy decrease of progressDecrease in a step).
+// full step (up to 0.3) and falls back after a shortened one. The boundary slides. It
+// ends when no tet is non-positive, or after stallIterations steps without progress:
+// fewer non-positive tets than ever, a relative energy decrease of progressDecrease in a
+// step, or a full step that changed a count of more than twice the fewest.
 // (2) From a map with every tet positive: eps = 0 (the barrier energy), no step may make a
 // tet non-positive, until the energy's relative decrease stays below tolerance for two
 // steps. A map that is already positive starts at (2). (3) Where tets stay non-positive
@@ -68,7 +68,7 @@ struct MapOptimizationOptions
   double initialChi = 0.1;     // chi at the worst tet for the first eps
   double minimumSigma = 0.1;   // least relative decrease of chi at the worst tet per step
   int maxIterations = 200;     // Newton steps in all
-  double tolerance = 1e-6;     // relative energy decrease at eps = 0 that ends the run
+  double tolerance = 1e-5;     // relative energy decrease at eps = 0 that ends the run
   int maxLineSearchHalvings = 40;
   // Newton systems are solved to this relative residual by conjugate gradients
   // preconditioned with the last factorization, and factored anew when that takes more
@@ -78,14 +78,13 @@ struct MapOptimizationOptions
   // Weight of the boundary triangles' barrier in their faces (against the tets' total of
   // 1) while the boundary slides: it keeps Newton's steps off the faces' walls.
   double boundaryWeight = 0.1;
-  // An untangling phase ends after stallIterations steps without progress: neither fewer
-  // non-positive tets nor an energy decrease of progressDecrease (relative) in a step.
+  // An untangling phase ends after stallIterations steps without progress (phase (1)
+  // above; progressDecrease: the relative energy decrease of a step that is progress).
   int stallIterations = 15;
   double progressDecrease = 1e-2;
   // Where tets stay inverted after phase (2): optimize the rest at the last eps (phase 3
   // with them allowed). Off, the map is returned as (2) left it: the caller flips first.
   bool polishTangled = true;
-  bool holdBoundaryFirst = false;// phase (1); off: the boundary slides from the start
   // Optimize only the boundary's map on the cuboid's faces: its triangles' barrier energy
   // (the d = 2 energy at eps = 0, weight 1), the interior vertices held and no tet in the
   // energy; from a one-to-one boundary, to its optimum (phase (2) alone). The stage before
