@@ -1,6 +1,7 @@
 """Shapes the map was never tuned on, written as OBJ files into OUTDIR:
 
-- each mesh of ../shared/data turned by a random rotation (seeded: the same every run);
+- each mesh of ../shared/data turned by three random rotations (seeded: the same every
+  run; -rotated, -rotated2, -rotated3);
 - bunny, spot, max-planck and mannequin bent, tapered and twisted (smooth deformations
   of the normalized shape, amounts below);
 - implicit shapes made here: a body with five limbs of different lengths (the
@@ -208,6 +209,14 @@ def main():
     # Drawn after the meshes' rotations, so those stay what they were before this shape.
     xyz = vtk_to_numpy(shapes["dumbbell"].GetPoints().GetData()).astype(np.float64)
     shapes["dumbbell-turned"] = with_points(shapes["dumbbell"], xyz @ random_rotation(rng).T)
+    # Two more random rotations of each mesh (drawn last, so the shapes above stay as they were).
+    for mesh in meshes:
+        path = os.path.join(DATA, mesh + ".obj")
+        if os.path.exists(path):
+            poly = read(path)
+            xyz = vtk_to_numpy(poly.GetPoints().GetData()).astype(np.float64)
+            for k in (2, 3):
+                shapes[f"{mesh}-rotated{k}"] = with_points(poly, xyz @ random_rotation(rng).T)
     for name, poly in shapes.items():
         write(poly, os.path.join(out, name + ".obj"))
         print(name, poly.GetNumberOfPoints(), poly.GetNumberOfCells())
