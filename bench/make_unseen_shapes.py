@@ -7,7 +7,8 @@
 - implicit shapes made here: a body with five limbs of different lengths (the
   protrusions the harmonic map squeezes), a dumbbell with a thin neck (also turned by a
   random rotation), a bent slab, a bone (a thin shaft along a diagonal with knobbed ends),
-  a peanut, a chain of three balls on a thin rod and an elbow of two capsules; each is
+  a peanut, a chain of three balls on a thin rod, an elbow of two capsules, a hand (a palm
+  of three capsules, four fingers and a thumb) and a branching vessel; each is
   the zero level set of a smooth union of capsules, extracted by flying edges and
   decimated with its topology kept.
 
@@ -182,8 +183,15 @@ def implicit_shapes():
     chain = [ball((-1.0, 0, 0), 0.33), ball((0, 0, 0), 0.33), ball((1.0, 0, 0), 0.33),
              ((-1.0, 0, 0), (1.0, 0, 0), 0.1)]
     elbow = [((-0.9, -0.6, 0), (0.5, -0.6, 0), 0.25), ((0.5, -0.6, 0), (0.5, 0.9, 0), 0.25)]
+    hand = [((-0.35, y, 0), (0.25, y, 0), 0.16) for y in (-0.25, 0, 0.25)]  # palm
+    hand += [((0.25, y, 0), (0.25 + length, 1.2 * y, 0), 0.07)
+             for y, length in ((-0.3, 0.55), (-0.1, 0.75), (0.1, 0.8), (0.3, 0.65))]
+    hand += [((-0.1, -0.35, 0), (0.25, -0.8, 0.05), 0.08)]  # thumb
+    vessel = [((-1.2, 0, 0), (0, 0, 0), 0.16), ((0, 0, 0), (0.9, 0.6, 0.1), 0.12),
+              ((0, 0, 0), (0.8, -0.5, -0.1), 0.13), ((0.8, -0.5, -0.1), (1.3, -0.4, 0.3), 0.09),
+              ((0.8, -0.5, -0.1), (1.25, -1.0, -0.2), 0.09)]
     return {"limbs": limbs, "dumbbell": dumbbell, "slab": slab, "bone": bone, "peanut": peanut,
-            "chain": chain, "elbow": elbow}
+            "chain": chain, "elbow": elbow, "hand": hand, "vessel": vessel}
 
 
 def main():
