@@ -358,6 +358,7 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("self_intersections_left", (long long)field(f, "SelfIntersectionsLeft"));
   json.value("repair_hausdorff_distance", field(f, "RepairHausdorffDistance"));
   json.value("dropped_components", (long long)field(f, "DroppedComponents"));
+  json.value("short_edges_collapsed", (long long)field(f, "ShortEdgesCollapsed"));
   json.beginObject("timings_s");
   json.value("tetrahedralize", result.secondsTetrahedralize);
   json.value("partition", result.secondsPartition);

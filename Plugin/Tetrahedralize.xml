@@ -46,6 +46,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Remove crossing triangles (CGAL, genus kept) and go on; the pairs found and left and the Hausdorff distance to the input are in the field data.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="ShortEdgeFraction" command="SetShortEdgeFraction" number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.5"/>
+        <Documentation>Edges shorter than this fraction of the mean edge length (isosurfaces of segmentations have them) are collapsed to their midpoints before meshing, where the surface stays closed and no triangle turns over; TetGen would make sliver tets on them. 0 keeps every edge. The count is the field ShortEdgesCollapsed.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="CheckSelfIntersections" command="SetCheckSelfIntersections" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Refuse a surface whose triangles cross (TetGen would fail on it). Off skips the check on surfaces known to be clean.</Documentation>

@@ -1,6 +1,9 @@
 #include "SurfacePreparation.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <iterator>
+#include <tuple>
 #include <map>
 #include <numeric>
 #include <queue>
@@ -123,6 +126,144 @@ int orientConsistently(SurfaceMesh& s)
 }
 }
 
+int collapseShortEdges(SurfaceMesh& surface, double fraction, std::vector<int>& originalOfPoint,
+  std::vector<int>& originalOfTriangle)
+{
+  const Eigen::Index n = surface.points.rows(), m = surface.triangles.rows();
+  if (!(fraction > 0) || m == 0)
+    return 0;
+  double total = 0;
+  for (Eigen::Index f = 0; f < m; ++f)
+    for (int k = 0; k < 3; ++k)
+      total += (surface.points.row(surface.triangles(f, k)) -
+        surface.points.row(surface.triangles(f, (k + 1) % 3))).norm();
+  const double threshold = fraction * total / double(3 * m); // each edge counted twice
+  Points x = surface.points;
+  Triangles t = surface.triangles;
+  std::vector<char> aliveTriangle(size_t(m), 1), alivePoint(size_t(n), 1);
+  std::vector<std::vector<int>> around(static_cast<size_t>(n));
+  for (Eigen::Index f = 0; f < m; ++f)
+    for (int k = 0; k < 3; ++k)
+      around[size_t(t(f, k))].push_back(int(f));
+  const auto normal = [&](int f, int from, const Eigen::RowVector3d& to) {
+    Eigen::RowVector3d p[3];
+    for (int k = 0; k < 3; ++k)
+      p[k] = t(f, k) == from ? to : Eigen::RowVector3d(x.row(t(f, k)));
+    return Eigen::Vector3d((p[1] - p[0]).cross(p[2] - p[0]).transpose());
+  };
+  const auto neighbours = [&](int v) {
+    std::vector<int> list;
+    for (int f : around[size_t(v)])
+      for (int k = 0; k < 3; ++k)
+        if (t(f, k) != v)
+          list.push_back(t(f, k));
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    return list;
+  };
+  int collapsed = 0, living = int(n);
+  for (bool changed = true; changed && living > 4;)
+  {
+    changed = false;
+    std::vector<std::tuple<double, int, int>> shortEdges;
+    for (Eigen::Index f = 0; f < m; ++f)
+      if (aliveTriangle[size_t(f)])
+        for (int k = 0; k < 3; ++k)
+        {
+          const int a = t(f, k), b = t(f, (k + 1) % 3);
+          const double length = (x.row(a) - x.row(b)).norm();
+          if (a < b && length < threshold)
+            shortEdges.emplace_back(length, a, b);
+        }
+    std::sort(shortEdges.begin(), shortEdges.end());
+    for (const auto& [length, a, b] : shortEdges)
+    {
+      if (!alivePoint[size_t(a)] || !alivePoint[size_t(b)] || living <= 4)
+        continue;
+      if ((x.row(a) - x.row(b)).norm() >= threshold)
+        continue;
+      // The link condition: a and b share exactly the two vertices opposite their edge,
+      // so the collapse keeps the surface a closed 2-manifold of the same genus.
+      std::vector<int> shared, both;
+      for (int f : around[size_t(a)])
+        if (t(f, 0) == b || t(f, 1) == b || t(f, 2) == b)
+          both.push_back(f);
+      const std::vector<int> na = neighbours(a), nb = neighbours(b);
+      std::set_intersection(na.begin(), na.end(), nb.begin(), nb.end(), std::back_inserter(shared));
+      if (both.size() != 2 || shared.size() != 2)
+        continue;
+      // No triangle left around the new point turns over or becomes degenerate.
+      const Eigen::RowVector3d middle = 0.5 * (x.row(a) + x.row(b));
+      bool safe = true;
+      for (const int v : { a, b })
+        for (int f : around[size_t(v)])
+        {
+          if (f == both[0] || f == both[1])
+            continue;
+          const Eigen::Vector3d before = normal(f, -1, middle), after = normal(f, v, middle);
+          if (!(after.norm() > 0) || before.dot(after) <= 0)
+            safe = false;
+        }
+      if (!safe)
+        continue;
+      x.row(a) = middle;
+      for (int f : both)
+        aliveTriangle[size_t(f)] = 0;
+      std::vector<int> merged;
+      for (int f : around[size_t(a)])
+        if (aliveTriangle[size_t(f)])
+          merged.push_back(f);
+      for (int f : around[size_t(b)])
+        if (aliveTriangle[size_t(f)])
+        {
+          for (int k = 0; k < 3; ++k)
+            if (t(f, k) == b)
+              t(f, k) = a;
+          merged.push_back(f);
+        }
+      around[size_t(a)] = std::move(merged);
+      for (int v : shared)
+        around[size_t(v)].erase(std::remove_if(around[size_t(v)].begin(), around[size_t(v)].end(),
+                                  [&](int f) { return !aliveTriangle[size_t(f)]; }),
+          around[size_t(v)].end());
+      around[size_t(b)].clear();
+      alivePoint[size_t(b)] = 0;
+      --living;
+      ++collapsed;
+      changed = true;
+    }
+  }
+  if (collapsed == 0)
+    return 0;
+  std::vector<int> index(size_t(n), -1), points, triangles;
+  for (Eigen::Index v = 0; v < n; ++v)
+    if (alivePoint[size_t(v)])
+    {
+      index[size_t(v)] = int(points.size());
+      points.push_back(originalOfPoint.empty() ? int(v) : originalOfPoint[size_t(v)]);
+    }
+  for (Eigen::Index f = 0; f < m; ++f)
+    if (aliveTriangle[size_t(f)])
+      triangles.push_back(int(f));
+  SurfaceMesh result;
+  result.points.resize(Eigen::Index(points.size()), 3);
+  for (Eigen::Index v = 0; v < n; ++v)
+    if (index[size_t(v)] >= 0)
+      result.points.row(index[size_t(v)]) = x.row(v);
+  result.triangles.resize(Eigen::Index(triangles.size()), 3);
+  std::vector<int> triangleOrigin;
+  for (size_t r = 0; r < triangles.size(); ++r)
+  {
+    for (int k = 0; k < 3; ++k)
+      result.triangles(Eigen::Index(r), k) = index[size_t(t(triangles[r], k))];
+    triangleOrigin.push_back(originalOfTriangle.empty() ? triangles[r] : originalOfTriangle[size_t(triangles[r])]);
+  }
+  surface = std::move(result);
+  originalOfPoint = std::move(points);
+  originalOfTriangle = std::move(triangleOrigin);
+  return collapsed;
+}
+
 int countNonManifoldVertices(const SurfaceMesh& s)
 {
   // The link of a vertex: its triangles, joined when they share an edge at the vertex.
@@ -218,9 +359,6 @@ Status prepareSurface(SurfaceMesh& surface, const SurfacePreparationOptions& opt
     return Status::failure("the surface has genus " + std::to_string((2 - topo.eulerCharacteristic) / 2) +
       " (Euler characteristic " + std::to_string(topo.eulerCharacteristic) +
       "); only genus-0 solids map onto a cuboid");
-  if (topo.degenerateTriangles > 0)
-    return Status::failure("the surface has " + std::to_string(topo.degenerateTriangles) +
-      " degenerate (zero-area) triangles");
 
   report.reorientedTriangles = orientConsistently(surface);
   if (report.reorientedTriangles < 0)
@@ -228,7 +366,19 @@ Status prepareSurface(SurfaceMesh& surface, const SurfacePreparationOptions& opt
   if (report.reorientedTriangles > 0)
     report.changes.push_back(std::to_string(report.reorientedTriangles) +
       " triangles flipped to agree with their neighbours' orientation");
+  report.shortEdgesCollapsed = collapseShortEdges(surface, options.shortEdgeFraction,
+    report.cleaning.originalOfPoint, report.cleaning.originalOfTriangle);
+  if (report.shortEdgesCollapsed > 0)
+  {
+    char percent[32];
+    std::snprintf(percent, sizeof percent, "%g%%", 100 * options.shortEdgeFraction);
+    report.changes.push_back(std::to_string(report.shortEdgesCollapsed) + " edges shorter than " +
+      percent + " of the mean edge length collapsed to their midpoints");
+  }
   topo = measureSurfaceTopology(surface);
+  if (topo.degenerateTriangles > 0)
+    return Status::failure("the surface has " + std::to_string(topo.degenerateTriangles) +
+      " degenerate (zero-area) triangles");
   if (topo.signedVolume < 0)
   {
     surface.triangles.col(1).swap(surface.triangles.col(2));

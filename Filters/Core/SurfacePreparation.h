@@ -18,6 +18,12 @@ struct SurfacePreparationOptions
   bool keepLargestComponent = false;    // drop every component but the largest (by area)
   bool checkSelfIntersections = true;   // refuse crossing triangles (TetGen would fail)
   bool repairSelfIntersections = false; // remove them (CGAL) instead, and go on
+  // Edges shorter than this fraction of the mean edge length are collapsed to their
+  // midpoints where that keeps the surface a closed manifold and turns no triangle over
+  // (collapseShortEdges; 0: none). Isosurfaces of segmentations have them (a vertex of
+  // marching cubes next to a grid point), and TetGen, which keeps the surface's
+  // triangles, makes tets from them that are slivers before any map.
+  double shortEdgeFraction = 1e-2;
 };
 
 struct SurfacePreparationReport
@@ -27,6 +33,7 @@ struct SurfacePreparationReport
   int nonManifoldVertices = 0;   // vertices whose triangles do not form one fan
   int droppedComponents = 0;     // with keepLargestComponent
   int reorientedTriangles = 0;   // flipped to agree with their neighbours
+  int shortEdgesCollapsed = 0;   // with shortEdgeFraction
   bool reversed = false;         // the whole surface was inward and was turned outward
   long long selfIntersectionsFound = 0;
   long long selfIntersectionsLeft = 0;
@@ -39,6 +46,16 @@ struct SurfacePreparationReport
 // off). report.cleaning.originalOfPoint/originalOfTriangle map it back to the input.
 Status prepareSurface(SurfaceMesh& surface, const SurfacePreparationOptions& options,
   SurfacePreparationReport& report);
+
+// Collapses every edge shorter than fraction times the mean edge length to its midpoint,
+// shortest first, where the link condition holds (the two end points share exactly the two
+// vertices opposite the edge: the surface stays a closed 2-manifold of the same genus) and
+// no triangle around the new point turns over or becomes degenerate; repeated until no
+// such edge is left. A surface of 4 points is left alone. originalOfPoint and
+// originalOfTriangle (#V and #F of surface, or empty for the identity) are carried over:
+// the point kept by a collapse keeps its origin. Returns the number of collapses.
+int collapseShortEdges(SurfaceMesh& surface, double fraction, std::vector<int>& originalOfPoint,
+  std::vector<int>& originalOfTriangle);
 
 // Vertices whose incident triangles form more than one fan (two cones meeting at a tip).
 int countNonManifoldVertices(const SurfaceMesh& surface);

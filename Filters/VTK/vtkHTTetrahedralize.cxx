@@ -110,6 +110,7 @@ int vtkHTTetrahedralize::RequestData(
   preparation.keepLargestComponent = this->KeepLargestComponent;
   preparation.checkSelfIntersections = this->CheckSelfIntersections;
   preparation.repairSelfIntersections = this->RepairSelfIntersections;
+  preparation.shortEdgeFraction = this->ShortEdgeFraction;
   ht::SurfacePreparationReport prepared;
   if (ok)
   {
@@ -176,6 +177,7 @@ int vtkHTTetrahedralize::RequestData(
   vtkHTCoreAdapter::setField(fields, "SelfIntersectionsLeft", double(prepared.selfIntersectionsLeft));
   vtkHTCoreAdapter::setField(fields, "RepairHausdorffDistance", prepared.repairHausdorff);
   vtkHTCoreAdapter::setField(fields, "DroppedComponents", double(prepared.droppedComponents));
+  vtkHTCoreAdapter::setField(fields, "ShortEdgesCollapsed", double(prepared.shortEdgesCollapsed));
   vtkHTCoreAdapter::setField(fields, "ReorientedTriangles", double(prepared.reorientedTriangles));
   vtkHTCoreAdapter::setField(fields, "SurfaceReversed", prepared.reversed ? 1.0 : 0.0);
   vtkHTCoreAdapter::setField(fields, "VerticesWithoutBound", double(result.verticesWithoutBound));
@@ -197,6 +199,7 @@ void vtkHTTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "KeepLargestComponent: " << this->KeepLargestComponent << "\n";
   os << indent << "CheckSelfIntersections: " << this->CheckSelfIntersections << "\n";
   os << indent << "RepairSelfIntersections: " << this->RepairSelfIntersections << "\n";
+  os << indent << "ShortEdgeFraction: " << this->ShortEdgeFraction << "\n";
   os << indent << "TimeLimit: " << this->TimeLimit << "\n";
   os << indent << "IgnoreMemoryEstimate: " << this->IgnoreMemoryEstimate << "\n";
   os << indent << "EstimateForOptimizedMap: " << this->EstimateForOptimizedMap << "\n";

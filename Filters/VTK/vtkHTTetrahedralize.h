@@ -96,6 +96,15 @@ public:
   ///@}
 
   ///@{
+  /// Edges shorter than this fraction of the mean edge length are collapsed to their
+  /// midpoints before meshing, where the surface stays a closed manifold and no triangle
+  /// turns over (default 0.01; 0 keeps every edge). The count is the field
+  /// ShortEdgesCollapsed.
+  vtkSetClampMacro(ShortEdgeFraction, double, 0.0, 0.5);
+  vtkGetMacro(ShortEdgeFraction, double);
+  ///@}
+
+  ///@{
   /// Seconds TetGen may run before the filter gives up with an error (default 0: no limit).
   vtkSetClampMacro(TimeLimit, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(TimeLimit, double);
@@ -132,6 +141,7 @@ protected:
   bool KeepLargestComponent = false;
   bool CheckSelfIntersections = true;
   bool RepairSelfIntersections = false;
+  double ShortEdgeFraction = 0.01;
   double TimeLimit = 0.0;
   bool IgnoreMemoryEstimate = false;
   int EstimateForOptimizedMap = 1;
