@@ -125,6 +125,7 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
     tetrahedralize->SetKeepLargestComponent(options.keepLargestComponent);
     tetrahedralize->SetCheckSelfIntersections(options.checkSelfIntersections);
     tetrahedralize->SetRepairSelfIntersections(options.repairSelfIntersections);
+    tetrahedralize->SetShortEdgeFraction(options.shortEdgeFraction);
     tetrahedralize->SetTimeLimit(options.tetgenTimeLimit);
     tetrahedralize->SetIgnoreMemoryEstimate(options.ignoreMemoryEstimate);
     tetrahedralize->SetEstimateForOptimizedMap(options.enforceBijectivity ? 1 : 0);

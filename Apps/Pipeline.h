@@ -22,6 +22,7 @@ struct ParameterizeOptions
   bool keepLargestComponent = false;
   bool checkSelfIntersections = true;
   bool repairSelfIntersections = false;
+  double shortEdgeFraction = 0.01;      // edges below it (of the mean) collapsed, 0: none
   double tetgenTimeLimit = 0;           // seconds, 0: none
   double optimizeTimeLimit = 0;         // seconds of the map optimization, 0: none
   bool ignoreMemoryEstimate = false;    // mesh a size whose estimated peak exceeds the memory available

@@ -49,6 +49,7 @@ const char* const kUsage =
   "               [--patches FILE | --locked-patches FILE] [--largest-component]\n"
   "               [--repair-self-intersections]\n"
   "               [--no-self-intersection-check] [--tetgen-time-limit SECONDS]\n"
+  "               [--short-edge-fraction F]\n"
   "               [--map optimized|harmonic] [--optimize-time-limit SECONDS]\n"
   "               [--no-flat-split] [--ignore-memory-estimate]\n"
   "      Tetrahedralizes a closed genus-0 surface (.obj .stl .ply .vtp .vtk, or a .vtu of\n"
@@ -73,6 +74,9 @@ const char* const kUsage =
   "      LockedPatchId cell array.\n"
   "      --ignore-memory-estimate: mesh even when the estimated peak memory of the size\n"
   "      asked for exceeds the memory available (refused by default, with both figures).\n"
+  "      --short-edge-fraction F: edges shorter than F times the mean edge length are\n"
+  "      collapsed to their midpoints before meshing, where the surface stays closed and\n"
+  "      no triangle turns over (default 0.01; 0 keeps the surface as given).\n"
   "\n"
   "  transfer --source S --structure I --target T --output DIR [--frames N]\n"
   "           [--arap-iterations K] [--arap-weight W] [--target-vertices N]\n"
@@ -260,7 +264,8 @@ bool parseFrame(const CommandLine& args, const std::string& prefix,
 int parameterizeCommand(int argc, char** argv)
 {
   CommandLine args({ "input", "output", "target-vertices", "max-volume", "radius-edge", "min-dihedral", "frame", "patches",
-                     "tetgen-time-limit", "frame-rotation", "locked-patches", "map", "optimize-time-limit" },
+                     "tetgen-time-limit", "frame-rotation", "locked-patches", "map", "optimize-time-limit",
+                     "short-edge-fraction" },
     { "no-preserve-surface", "largest-component", "repair-self-intersections",
       "no-self-intersection-check", "enforce-bijectivity", "no-bijectivity-repair", "no-flat-split",
       "ignore-memory-estimate" });
@@ -277,8 +282,11 @@ int parameterizeCommand(int argc, char** argv)
     !args.number("radius-edge", options.radiusEdgeRatio, error) ||
     !args.number("min-dihedral", options.minDihedralAngle, error) ||
     !args.number("tetgen-time-limit", options.tetgenTimeLimit, error) ||
-    !args.number("optimize-time-limit", options.optimizeTimeLimit, error))
+    !args.number("optimize-time-limit", options.optimizeTimeLimit, error) ||
+    !args.number("short-edge-fraction", options.shortEdgeFraction, error))
     return fail(error);
+  if (!(options.shortEdgeFraction >= 0 && options.shortEdgeFraction <= 0.5))
+    return fail("--short-edge-fraction must be between 0 and 0.5");
   if (!(options.optimizeTimeLimit >= 0))
     return fail("--optimize-time-limit must be at least 0 seconds");
   if (!(options.minDihedralAngle >= 0 && options.minDihedralAngle <= 30))
