@@ -60,7 +60,8 @@ bool parseFrame(const CommandLine& args, const std::string& prefix,
 int parameterizeCommand(int argc, char** argv)
 {
   CommandLine args({ "input", "output", "target-vertices", "max-volume", "radius-edge", "min-dihedral", "frame", "patches",
-                     "tetgen-time-limit", "frame-rotation", "locked-patches", "map", "optimize-time-limit" },
+                     "tetgen-time-limit", "frame-rotation", "locked-patches", "map", "optimize-time-limit",
+                     "short-edge-fraction" },
     { "no-preserve-surface", "largest-component", "repair-self-intersections",
       "no-self-intersection-check", "enforce-bijectivity", "no-bijectivity-repair", "no-flat-split",
       "ignore-memory-estimate" });
@@ -77,8 +78,11 @@ int parameterizeCommand(int argc, char** argv)
     !args.number("radius-edge", options.radiusEdgeRatio, error) ||
     !args.number("min-dihedral", options.minDihedralAngle, error) ||
     !args.number("tetgen-time-limit", options.tetgenTimeLimit, error) ||
-    !args.number("optimize-time-limit", options.optimizeTimeLimit, error))
+    !args.number("optimize-time-limit", options.optimizeTimeLimit, error) ||
+    !args.number("short-edge-fraction", options.shortEdgeFraction, error))
     return fail(error);
+  if (!(options.shortEdgeFraction >= 0 && options.shortEdgeFraction <= 0.5))
+    return fail("--short-edge-fraction must be between 0 and 0.5");
   if (!(options.optimizeTimeLimit >= 0))
     return fail("--optimize-time-limit must be at least 0 seconds");
   if (!(options.minDihedralAngle >= 0 && options.minDihedralAngle <= 30))

@@ -80,6 +80,7 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
     tetrahedralize->SetKeepLargestComponent(options.keepLargestComponent);
     tetrahedralize->SetCheckSelfIntersections(options.checkSelfIntersections);
     tetrahedralize->SetRepairSelfIntersections(options.repairSelfIntersections);
+    tetrahedralize->SetShortEdgeFraction(options.shortEdgeFraction);
     tetrahedralize->SetTimeLimit(options.tetgenTimeLimit);
     tetrahedralize->SetIgnoreMemoryEstimate(options.ignoreMemoryEstimate);
     tetrahedralize->SetEstimateForOptimizedMap(options.enforceBijectivity ? 1 : 0);
@@ -313,6 +314,7 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("self_intersections_left", (long long)fieldNumber(f, "SelfIntersectionsLeft"));
   json.value("repair_hausdorff_distance", fieldNumber(f, "RepairHausdorffDistance"));
   json.value("dropped_components", (long long)fieldNumber(f, "DroppedComponents"));
+  json.value("short_edges_collapsed", (long long)fieldNumber(f, "ShortEdgesCollapsed"));
   json.beginObject("timings_s");
   json.value("tetrahedralize", result.secondsTetrahedralize);
   json.value("partition", result.secondsPartition);

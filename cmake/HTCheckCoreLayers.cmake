@@ -4,7 +4,7 @@
 # in HT_CORE_LAYERS (cmake/HTCoreLayers.cmake) or of a folder beside it; when two folders
 # hold headers of the same name (the headers include each other by bare name and are
 # installed into one folder); when a source or header lies outside the layer folders; or
-# when Testing/Core has a folder that is not a layer of the core.
+# when Testing/Core has a folder that is not a layer of the core or a test outside them.
 include("${CMAKE_CURRENT_LIST_DIR}/HTCoreLayers.cmake")
 get_filename_component(CORE_DIR "${CORE_DIR}" ABSOLUTE)
 if (TESTING_DIR)
@@ -38,7 +38,7 @@ endforeach ()
 
 file(GLOB stray RELATIVE "${CORE_DIR}" "${CORE_DIR}/*.h" "${CORE_DIR}/*.cxx")
 foreach (file IN LISTS stray)
-  list(APPEND problems "${file} lies outside the layer folders")
+  list(APPEND problems "${CORE_DIR}/${file} lies outside the layer folders")
 endforeach ()
 
 set(edges 0)
@@ -66,6 +66,12 @@ foreach (folder IN LISTS folders)
 endforeach ()
 
 if (TESTING_DIR)
+  # Tests are found in the layer folders only (Testing/Core/CMakeLists.txt).
+  file(GLOB stray_tests RELATIVE "${TESTING_DIR}" "${TESTING_DIR}/Test*.cxx")
+  list(REMOVE_ITEM stray_tests TestMeshes.cxx)
+  foreach (file IN LISTS stray_tests)
+    list(APPEND problems "${TESTING_DIR}/${file} lies outside the layer folders (it would not be built)")
+  endforeach ()
   file(GLOB entries RELATIVE "${TESTING_DIR}" "${TESTING_DIR}/*")
   foreach (entry IN LISTS entries)
     if (IS_DIRECTORY "${TESTING_DIR}/${entry}" AND NOT DEFINED rank_of_${entry})
