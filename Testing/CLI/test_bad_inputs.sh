@@ -118,9 +118,13 @@ fi
 expect_failure transfer_target "target" "$cli" transfer --source "$work/cube.obj" --structure "$work/cube.obj" --target "$work/open.obj"
 expect_failure transfer_missing "needs --structure" "$cli" transfer --source "$work/cube.obj" --target "$work/cube.obj"
 # A surface whose self-intersection repair trips one of TetGen's assertions (found by the
-# fuzzer): a one-line error, not an abort of the whole process.
+# fuzzer): a one-line error, not an abort of the whole process. The short-edge collapse
+# after the repair takes the surface down to too few triangles for a layout (a clear
+# error too); with the collapse off it reaches TetGen's assertion as before.
 corpus="$(dirname "${BASH_SOURCE[0]}")/../Fuzz/corpus"
 expect_failure tetgen_assertion "TetGen failed an internal check" "$cli" parameterize \
+  --input "$corpus/regression-tetgen-assertion.obj" --repair-self-intersections --short-edge-fraction 0
+expect_failure tetgen_assertion_collapsed "too few triangles" "$cli" parameterize \
   --input "$corpus/regression-tetgen-assertion.obj" --repair-self-intersections
 
 [ "$failures" -eq 0 ] || { echo "$failures failures"; exit 1; }

@@ -402,6 +402,7 @@ Status prepareSurface(SurfaceMesh& surface, const SurfacePreparationOptions& opt
       // The repaired surface passes every check again: CGAL may leave it open, flat
       // (zero volume) or inward (found by fuzzing, Testing/Fuzz/corpus/regression-*).
       SurfacePreparationOptions recheck;
+      recheck.shortEdgeFraction = options.shortEdgeFraction; // 0 keeps the repair's surface too
       SurfacePreparationReport second;
       const Status valid = prepareSurface(surface, recheck, second);
       report.selfIntersectionsLeft = second.selfIntersectionsFound;
@@ -421,6 +422,7 @@ Status prepareSurface(SurfaceMesh& surface, const SurfacePreparationOptions& opt
       for (const std::string& change : second.changes)
         report.changes.push_back("after the repair: " + change);
       report.reorientedTriangles += second.reorientedTriangles;
+      report.shortEdgesCollapsed += second.shortEdgesCollapsed;
       report.reversed = report.reversed != second.reversed;
       topo = second.topology;
     }
