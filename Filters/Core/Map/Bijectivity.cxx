@@ -152,7 +152,7 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
   // extended harmonically (the cotangent stiffness, boundary held), is added to the
   // interior. The harmonic map satisfies K x = 0 on interior rows, so this is the
   // Dirichlet solve for the new boundary.
-  if ((report.boundary.movedVertices > 0 || report.boundaryOptimization.iterations > 0) && options.followBoundary)
+  if (report.boundary.movedVertices > 0 || report.boundaryOptimization.iterations > 0)
   {
     const SparseMatrix K = cotangentStiffness(mesh, computeTetGeometry(mesh));
     std::vector<char> fixed(masks.size());

@@ -28,7 +28,6 @@ namespace ht
 {
 struct BijectivityOptions
 {
-  bool followBoundary = true; // move the interior with the boundary's changes (harmonically)
   // Optimize the boundary's map alone on the cuboid's faces (MapOptimizationOptions::
   // surfaceOnly) after the embedding, before the interior follows (step 1b).
   bool optimizeBoundaryFirst = true;
@@ -36,7 +35,7 @@ struct BijectivityOptions
   // Topological flips valid in both spaces where the optimization leaves tets inverted,
   // each round followed by the optimization again, as long as each round leaves fewer
   // non-positive tets than the one before, at most flipRounds rounds; 0 keeps the mesh.
-  // (More rounds did not untangle max-planck twisted's last tet and cost fandisk minutes.)
+  // (docs/decisions.md section 23: why not more rounds.)
   FlipOptions flips;
   int flipRounds = 2;
   // Local refinement where tets stay non-positive after the flips: every edge of those

@@ -722,7 +722,6 @@ PartitionResult partitionByDominantNormal(const SurfaceMesh& surface,
   }
 
   // Candidates 2 to 4: a sweep along each axis, following the coarser guide.
-  if (options.sweep)
   {
     const std::vector<int> guide = guideLabels(layoutMesh, frame, options);
     const PartitionCosts guided = guidedCosts(mesh, costs, guide);

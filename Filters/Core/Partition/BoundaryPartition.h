@@ -64,9 +64,6 @@ struct PartitionOptions
   double creaseWidth = 0.25;
   int smoothingPasses = 10; // label-smoothing sweeps over dominant-normal labels
   int maxCleanupPasses = 1; // opposite-contact repairs, each followed by island removal
-  // Also build a layout by a sweep along each axis (PartitionSweep.h) that follows a
-  // coarser guide labelling, and keep the valid candidate of least energy.
-  bool sweep = true;
   // The guide the sweeps follow is labelled on coarser terms, both given as fractions of
   // sqrt(surface area) so that they do not depend on the mesh resolution: normals
   // averaged over about guideAveragingRadius, and a border weight such that a border of
@@ -113,7 +110,7 @@ double partitionFidelity(const SurfaceMesh& surface, const Eigen::Matrix3d& fram
 //      then for at most maxCleanupPasses passes, while anything moves and the number of
 //      opposite contacts keeps falling, triangles touched by their opposite patch move to
 //      their best other label and islands are removed again. A candidate if valid;
-//   3. if sweep is set, a sweep layout along each axis (sweepLayout) following a guide:
+//   3. a sweep layout along each axis (sweepLayout) following a guide:
 //      the dominant labels of the averaged normals, smoothed with the guide's border
 //      weight and merged region by region (a region takes a neighbouring label when that
 //      lowers the guide energy). Each is first moved towards the guide by single-triangle
