@@ -456,6 +456,29 @@ public:
 
   // The pattern of the free coordinates' Hessian (lower triangle) and, per term, where
   // each of its 78 lower entries goes (-1: a fixed coordinate).
+  // The positions in hessian_'s value array of the lower triangle of a term's local
+  // matrix (size dofs, local[p] < 0 for a fixed coordinate), row by row: out[e] for
+  // e = p (p + 1) / 2 + q, q <= p; -1 where a coordinate is fixed or the pattern has no
+  // such entry.
+  void lowerPositions(const int* local, int size, int* out) const
+  {
+    int e = 0;
+    for (int p = 0; p < size; ++p)
+      for (int q = 0; q <= p; ++q, ++e)
+      {
+        int row = local[p], column = local[q];
+        if (row < 0 || column < 0)
+          continue;
+        if (row < column)
+          std::swap(row, column);
+        const int* first = hessian_.innerIndexPtr() + hessian_.outerIndexPtr()[column];
+        const int* last = hessian_.innerIndexPtr() + hessian_.outerIndexPtr()[column + 1];
+        const int* found = std::lower_bound(first, last, row);
+        if (found != last && *found == row)
+          out[e] = int(found - hessian_.innerIndexPtr());
+      }
+  }
+
   void buildPattern()
   {
     std::vector<std::vector<int>> neighbours(static_cast<size_t>(n_));
@@ -505,19 +528,7 @@ public:
         for (int a = 0; a < 4; ++a)
           for (int k = 0; k < 3; ++k)
             local[3 * a + k] = dof_[size_t(3 * terms_[size_t(t)].v[a] + k)];
-        int e = 0;
-        for (int p = 0; p < 12; ++p)
-          for (int q = 0; q <= p; ++q, ++e)
-          {
-            int row = local[p], column = local[q];
-            if (row < 0 || column < 0)
-              continue;
-            if (row < column)
-              std::swap(row, column);
-            const int* first = hessian_.innerIndexPtr() + hessian_.outerIndexPtr()[column];
-            const int* last = hessian_.innerIndexPtr() + hessian_.outerIndexPtr()[column + 1];
-            positions_[size_t(t) * 78 + size_t(e)] = int(std::lower_bound(first, last, row) - hessian_.innerIndexPtr());
-          }
+        lowerPositions(local, 12, &positions_[size_t(t) * 78]);
       }
     });
     // A boundary triangle's edges are tet edges (or, without tets, the pattern's own).
@@ -528,21 +539,7 @@ public:
       for (int a = 0; a < 3; ++a)
         for (int c = 0; c < 2; ++c)
           local[2 * a + c] = dof_[size_t(3 * triangles_[f].v[a] + triangles_[f].axes[c])];
-      int e = 0;
-      for (int p = 0; p < 6; ++p)
-        for (int q = 0; q <= p; ++q, ++e)
-        {
-          int row = local[p], column = local[q];
-          if (row < 0 || column < 0)
-            continue;
-          if (row < column)
-            std::swap(row, column);
-          const int* first = hessian_.innerIndexPtr() + hessian_.outerIndexPtr()[column];
-          const int* last = hessian_.innerIndexPtr() + hessian_.outerIndexPtr()[column + 1];
-          const int* found = std::lower_bound(first, last, row);
-          if (found != last && *found == row)
-            trianglePositions_[f * 21 + size_t(e)] = int(found - hessian_.innerIndexPtr());
-        }
+      lowerPositions(local, 6, &trianglePositions_[f * 21]);
     }
   }
 

@@ -170,6 +170,56 @@ public:
     }
   }
 
+  // The edge-connected regions of one label: region[t] its region, order the triangles
+  // grouped by region (region r is order[start[r] .. start[r + 1])), each region's area,
+  // locked area and count of locked triangles.
+  struct Regions
+  {
+    std::vector<int> region, order, start;
+    std::vector<double> area, lockedArea;
+    std::vector<int> lockedCount;
+  };
+  Regions labelRegions() const
+  {
+    const int count = mesh_.triangleCount;
+    Regions r;
+    r.region.assign(size_t(count), -1);
+    r.order.reserve(size_t(count));
+    for (int seed = 0; seed < count; ++seed)
+    {
+      if (r.region[seed] >= 0)
+        continue;
+      const int id = int(r.start.size());
+      r.start.push_back(int(r.order.size()));
+      r.area.push_back(0);
+      r.lockedArea.push_back(0);
+      r.lockedCount.push_back(0);
+      r.region[seed] = id;
+      r.order.push_back(seed);
+      for (size_t i = r.order.size() - 1; i < r.order.size(); ++i)
+      {
+        const int t = r.order[i];
+        r.area[id] += mesh_.area[t];
+        if (locked(t))
+        {
+          r.lockedArea[id] += mesh_.area[t];
+          ++r.lockedCount[id];
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          const int across = mesh_.across(3 * t + c);
+          if (r.region[across] < 0 && labels_[across] == labels_[t])
+          {
+            r.region[across] = id;
+            r.order.push_back(across);
+          }
+        }
+      }
+    }
+    r.start.push_back(count);
+    return r;
+  }
+
   // Region-level smoothing: relabels a whole edge-connected region of one label to a
   // neighbouring label when that lowers the energy (the fidelity change of its triangles
   // minus the weight of the border it shares with that label). Smaller regions first;
@@ -177,44 +227,15 @@ public:
   void mergeRegions(int rounds)
   {
     const int count = mesh_.triangleCount;
-    std::vector<int> region(static_cast<size_t>(count));
-    std::vector<int> order;
-    std::vector<int> regionStart;
     for (int round = 0; round < rounds; ++round)
     {
-      std::fill(region.begin(), region.end(), -1);
-      order.clear();
-      regionStart.clear();
-      std::vector<double> regionArea;
-      std::vector<char> hasLock;
-      for (int seed = 0; seed < count; ++seed)
-      {
-        if (region[seed] >= 0)
-          continue;
-        const int id = int(regionStart.size());
-        regionStart.push_back(int(order.size()));
-        regionArea.push_back(0);
-        hasLock.push_back(0);
-        region[seed] = id;
-        order.push_back(seed);
-        for (size_t i = order.size() - 1; i < order.size(); ++i)
-        {
-          const int t = order[i];
-          regionArea[id] += mesh_.area[t];
-          hasLock[id] |= locked(t);
-          for (int c = 0; c < 3; ++c)
-          {
-            const int across = mesh_.across(3 * t + c);
-            if (region[across] < 0 && labels_[across] == labels_[t])
-            {
-              region[across] = id;
-              order.push_back(across);
-            }
-          }
-        }
-      }
-      const int regions = int(regionStart.size());
-      regionStart.push_back(count);
+      const Regions found = labelRegions();
+      const std::vector<int>& region = found.region;
+      const std::vector<int>& order = found.order;
+      const std::vector<int>& regionStart = found.start;
+      const std::vector<double>& regionArea = found.area;
+      const std::vector<int>& hasLock = found.lockedCount;
+      const int regions = int(regionStart.size()) - 1;
       std::vector<int> bySize(static_cast<size_t>(regions));
       std::iota(bySize.begin(), bySize.end(), 0);
       std::sort(bySize.begin(), bySize.end(),
@@ -270,40 +291,12 @@ public:
   bool removeIslands()
   {
     const int count = mesh_.triangleCount;
-    std::vector<int> region(size_t(count), -1);
-    std::vector<int> order; // triangles grouped by region
-    std::vector<int> regionStart;
-    std::vector<double> regionArea, lockedArea;
-    order.reserve(size_t(count));
-    for (int seed = 0; seed < count; ++seed)
-    {
-      if (region[seed] >= 0)
-        continue;
-      const int id = int(regionStart.size());
-      regionStart.push_back(int(order.size()));
-      regionArea.push_back(0);
-      lockedArea.push_back(0);
-      region[seed] = id;
-      order.push_back(seed);
-      for (size_t i = order.size() - 1; i < order.size(); ++i)
-      {
-        const int t = order[i];
-        regionArea[id] += mesh_.area[t];
-        if (locked(t))
-          lockedArea[id] += mesh_.area[t];
-        for (int c = 0; c < 3; ++c)
-        {
-          const int across = mesh_.across(3 * t + c);
-          if (region[across] < 0 && labels_[across] == labels_[t])
-          {
-            region[across] = id;
-            order.push_back(across);
-          }
-        }
-      }
-    }
-    const int regions = int(regionStart.size());
-    regionStart.push_back(count);
+    const Regions found = labelRegions();
+    const std::vector<int>& order = found.order; // triangles grouped by region
+    const std::vector<int>& regionStart = found.start;
+    const std::vector<double>& regionArea = found.area;
+    const std::vector<double>& lockedArea = found.lockedArea;
+    const int regions = int(regionStart.size()) - 1;
 
     std::array<int, PatchCount> kept;
     kept.fill(-1);
