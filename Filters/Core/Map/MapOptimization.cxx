@@ -967,7 +967,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       // armadillo's limbs, 6x). A tangle that no step changes (tets whose det only follows
       // eps down), or one that flickers near its fewest (2, 3, 2 tets), is not progress.
       const bool moving = accepted && alpha == 1 && eps > 0 && nonPositive != previousNonPositive &&
-        nonPositive > 2 * fewest;
+        int64_t(nonPositive) > 2 * int64_t(fewest); // fewest starts at INT_MAX
       previousNonPositive = nonPositive;
       if (nonPositive < fewest || moving ||
         (accepted && (before - after) > options.progressDecrease * std::abs(before)))
