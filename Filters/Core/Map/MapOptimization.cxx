@@ -438,11 +438,19 @@ public:
     double total = 0;
     for (double s : sums)
       total += s;
-    for (const TriangleTerm& term : triangles_)
-    {
-      const Eigen::Matrix2d J = jacobianOf(term, x);
-      total += term.weight * density2(J.squaredNorm(), J.determinant(), 0.0, options_.lambda, false).value;
-    }
+    std::vector<double> triangleSums(size_t(parallelBlocks(int64_t(triangles_.size()), tetBlock)), 0.0);
+    parallelForBlocks(int64_t(triangles_.size()), tetBlock, [&](int64_t b, int64_t begin, int64_t end) {
+      double sum = 0;
+      for (int64_t f = begin; f < end; ++f)
+      {
+        const TriangleTerm& term = triangles_[size_t(f)];
+        const Eigen::Matrix2d J = jacobianOf(term, x);
+        sum += term.weight * density2(J.squaredNorm(), J.determinant(), 0.0, options_.lambda, false).value;
+      }
+      triangleSums[size_t(b)] = sum;
+    });
+    for (double s : triangleSums)
+      total += s;
     if (minDet)
       *minDet = terms_.empty() ? 0 : *std::min_element(mins.begin(), mins.end());
     if (nonPositive)
@@ -587,63 +595,84 @@ public:
           });
         }
       });
-      double* values = hessian_.valuePtr();
-      for (int64_t c = 0; c < count; ++c)
-      {
+      const auto tetDofs = [&](int64_t c, int* dofs) {
         const Term& term = terms_[size_t(start + c)];
-        const double* out = &local[size_t(c) * 90];
         for (int a = 0; a < 4; ++a)
           for (int k = 0; k < 3; ++k)
-          {
-            const int d = dof_[size_t(3 * term.v[a] + k)];
-            if (d >= 0)
-              gradient[d] += out[3 * a + k];
-          }
-        const int* pos = &positions_[size_t(start + c) * 78];
-        for (int e = 0; e < 78; ++e)
-          if (pos[e] >= 0)
-            values[pos[e]] += out[12 + e];
-      }
+            dofs[3 * a + k] = dof_[size_t(3 * term.v[a] + k)];
+      };
+      scatter(count, 90, 12, tetDofs, &positions_[size_t(start) * 78], 78, local.data(), gradient);
     }
-    double* values = hessian_.valuePtr();
-    for (size_t f = 0; f < triangles_.size(); ++f)
+    for (int64_t start = 0; start < int64_t(triangles_.size()); start += chunk)
     {
-      const TriangleTerm& term = triangles_[f];
-      const Eigen::Matrix2d J = jacobianOf(term, x);
-      const Density d = density2(J.squaredNorm(), J.determinant(), 0.0, options_.lambda, true);
-      if (!std::isfinite(d.value))
-        continue;
-      Eigen::Matrix2d dF;
-      boundaryEnergyDensity(J, 0.0, options_.lambda, &dF);
-      int local[6];
-      for (int a = 0; a < 3; ++a)
-      {
-        const Eigen::Vector2d g = term.weight * dF * gradientOf(term, a);
-        for (int c = 0; c < 2; ++c)
+      const int64_t count = std::min<int64_t>(chunk, int64_t(triangles_.size()) - start);
+      local.assign(size_t(count) * 27, 0.0);
+      parallelFor(count, 1024, [&](int64_t begin, int64_t end) {
+        for (int64_t c = begin; c < end; ++c)
         {
-          local[2 * a + c] = dof_[size_t(3 * term.v[a] + term.axes[c])];
-          if (local[2 * a + c] >= 0)
-            gradient[local[2 * a + c]] += g[c];
+          const TriangleTerm& term = triangles_[size_t(start + c)];
+          double* out = &local[size_t(c) * 27];
+          const Eigen::Matrix2d J = jacobianOf(term, x);
+          const Density d = density2(J.squaredNorm(), J.determinant(), 0.0, options_.lambda, true);
+          if (!std::isfinite(d.value))
+            continue;
+          Eigen::Matrix2d dF;
+          boundaryEnergyDensity(J, 0.0, options_.lambda, &dF);
+          for (int a = 0; a < 3; ++a)
+          {
+            const Eigen::Vector2d g = term.weight * dF * gradientOf(term, a);
+            out[2 * a] = g[0];
+            out[2 * a + 1] = g[1];
+          }
+          double* h = out + 6;
+          hessianEigensystem2(J, d, [&](double value, const Eigen::Matrix2d& Q) {
+            double y[6];
+            for (int a = 0; a < 3; ++a)
+            {
+              const Eigen::Vector2d qa = Q * gradientOf(term, a);
+              y[2 * a] = qa[0];
+              y[2 * a + 1] = qa[1];
+            }
+            int e = 0;
+            for (int p = 0; p < 6; ++p)
+              for (int q = 0; q <= p; ++q, ++e)
+                h[e] += term.weight * value * y[p] * y[q];
+          });
         }
-      }
-      double h[21] = {};
-      hessianEigensystem2(J, d, [&](double value, const Eigen::Matrix2d& Q) {
-        double y[6];
-        for (int a = 0; a < 3; ++a)
-        {
-          const Eigen::Vector2d qa = Q * gradientOf(term, a);
-          y[2 * a] = qa[0];
-          y[2 * a + 1] = qa[1];
-        }
-        int e = 0;
-        for (int p = 0; p < 6; ++p)
-          for (int q = 0; q <= p; ++q, ++e)
-            h[e] += term.weight * value * y[p] * y[q];
       });
-      const int* pos = &trianglePositions_[f * 21];
-      for (int e = 0; e < 21; ++e)
+      const auto triangleDofs = [&](int64_t c, int* dofs) {
+        const TriangleTerm& term = triangles_[size_t(start + c)];
+        for (int a = 0; a < 3; ++a)
+          for (int k = 0; k < 2; ++k)
+            dofs[2 * a + k] = dof_[size_t(3 * term.v[a] + term.axes[k])];
+      };
+      scatter(count, 27, 6, triangleDofs, &trianglePositions_[size_t(start) * 21], 21, local.data(), gradient);
+    }
+  }
+
+  // Adds count terms' local gradients and Hessians into the gradient and hessian_, in term
+  // order: term c has `stride` doubles at local + c * stride, its gradientSize gradient
+  // entries on the free coordinates dofsOf(c, out) gives (-1: fixed), then the lower
+  // triangle of its Hessian, whose `entries` positions in hessian_'s values are at
+  // positions + c * entries (-1: not in it). (Split between threads by ranges of the
+  // targets it was no faster on armadillo: 0.72-0.91 s an assembly against 0.76-0.79.)
+  template <class DofsOf>
+  void scatter(int64_t count, int stride, int gradientSize, const DofsOf& dofsOf, const int* positions, int entries,
+    const double* local, Eigen::VectorXd& gradient)
+  {
+    double* values = hessian_.valuePtr();
+    int dofs[12];
+    for (int64_t c = 0; c < count; ++c)
+    {
+      const double* out = local + c * stride;
+      dofsOf(c, dofs);
+      for (int p = 0; p < gradientSize; ++p)
+        if (dofs[p] >= 0)
+          gradient[dofs[p]] += out[p];
+      const int* pos = positions + c * entries;
+      for (int e = 0; e < entries; ++e)
         if (pos[e] >= 0)
-          values[pos[e]] += h[e];
+          values[pos[e]] += out[gradientSize + e];
     }
   }
 
@@ -814,7 +843,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
             y(i, k) += alpha * step[d];
       return y;
     };
-    int quietSteps = 0;
+    int quietSteps = 0, lastConjugateGradients = 0;
     double leastSigma = options.minimumSigma;
     int fewest = std::numeric_limits<int>::max(), lastGain = report.iterations, previousNonPositive = -1;
     for (int iteration = 0; report.iterations < options.maxIterations; ++iteration)
@@ -825,9 +854,11 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
             "map optimization"))
         return Status::failure("cancelled");
       const double before = optimizer.energy(x, eps);
+      const int cgBefore = report.conjugateGradients, factorBefore = report.factorizations;
       auto phaseStart = std::chrono::steady_clock::now();
       optimizer.assemble(x, eps, gradient);
-      report.assemblySeconds += secondsSince(phaseStart);
+      const double stepAssemblySeconds = secondsSince(phaseStart);
+      report.assemblySeconds += stepAssemblySeconds;
       phaseStart = std::chrono::steady_clock::now();
       const Eigen::SparseMatrix<double>& H = optimizer.hessian();
       const double meanDiagonal = H.diagonal().mean();
@@ -836,7 +867,9 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       // converge in a few iterations (a triangular solve costs far less than a
       // factorization of a 3D mesh).
       bool solved = false;
-      if (factoredOnce)
+      // A factor whose last use took half the limit or more is gone stale: the step after
+      // such a one failed at the limit as a rule (armadillo: 12-14 iterations, then 20).
+      if (factoredOnce && lastConjugateGradients < std::max(1, options.maxConjugateGradients / 2))
       {
         const double shift = regularization * meanDiagonal;
         const auto apply = [&](const Eigen::VectorXd& v) {
@@ -865,7 +898,18 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
           if (r.norm() <= target)
           {
             solved = true;
+            lastConjugateGradients = k + 1;
             break;
+          }
+          // A factor gone stale shows in the rate: where the residual's reduction so far
+          // would not reach the tolerance within the limit, factor anew now rather than
+          // after the limit's iterations.
+          if (k + 1 == std::max(2, options.maxConjugateGradients / 4))
+          {
+            const double reduction = r.norm() / b.norm();
+            if (!(reduction < 1) ||
+              (k + 1) * std::log(options.newtonTolerance) / std::log(reduction) > options.maxConjugateGradients)
+              break;
           }
           z = solver.solve(r);
           const double rzNext = r.dot(z);
@@ -875,6 +919,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
         if (solved)
           step = std::move(d);
       }
+      const double cgSeconds = secondsSince(phaseStart);
       bool factored = solved;
       for (int attempt = 0; attempt < 8 && !factored; ++attempt)
       {
@@ -904,8 +949,10 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       {
         step = solver.solve(-gradient);
         factoredOnce = true;
+        lastConjugateGradients = 0;
       }
-      report.factorSeconds += secondsSince(phaseStart);
+      const double stepSolveSeconds = secondsSince(phaseStart);
+      report.factorSeconds += stepSolveSeconds;
       double slope = gradient.dot(step);
       if (!(slope < 0) || !step.allFinite())
       {
@@ -944,8 +991,10 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       int nonPositive = 0;
       optimizer.energy(x, 0.0, &minDet, &nonPositive);
       if (std::getenv("HT_OPTIMIZE_TRACE"))
-        std::fprintf(stderr, "it %d free %d eps %.3g E %.6g -> %.6g alpha %.3g (rejected %d) nonpos %d minDet %.3g\n",
-          report.iterations, optimizer.freeCount(), eps, before, after, alpha, rejected, nonPositive, minDet);
+        std::fprintf(stderr, "it %d free %d eps %.3g E %.6g -> %.6g alpha %.3g (rejected %d) nonpos %d minDet %.3g cg %d factor %d s %.3f %.3f %.3f\n",
+          report.iterations, optimizer.freeCount(), eps, before, after, alpha, rejected, nonPositive, minDet,
+          report.conjugateGradients - cgBefore, report.factorizations - factorBefore, stepAssemblySeconds, cgSeconds,
+          stepSolveSeconds - cgSeconds);
       if (report.iterationsToUntangle < 0 && nonPositive == 0 && minDet > 0)
         report.iterationsToUntangle = report.iterations;
       if (untangleOnly && nonPositive == 0 && minDet > 0)
@@ -994,7 +1043,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       {
         // A full Newton step means the map follows eps easily: the least decrease of chi
         // doubles (up to 0.3); a shortened step sets it back to minimumSigma.
-        leastSigma = alpha == 1 ? std::min(0.3, 2 * leastSigma) : options.minimumSigma;
+        leastSigma = alpha == 1 ? std::min(options.maximumSigma, 2 * leastSigma) : options.minimumSigma;
         const double sigma = std::max(decrease, leastSigma);
         eps = epsilonFor((1 - sigma) * chiOf(minDet, eps), minDet);
       }
@@ -1027,8 +1076,9 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
     parameter = x;
     report.seconds = secondsSince(start);
     if (std::getenv("HT_OPTIMIZE_TRACE"))
-      std::fprintf(stderr, "boundary alone: %d steps, energy %g -> %g, %.2f s\n", report.iterations,
-        report.energyBefore, report.energyAfter, report.seconds);
+      std::fprintf(stderr, "boundary alone: %d steps, energy %g -> %g, %.2f s: assembly %.2f solve %.2f line search %.2f, %d factorizations, %d CG iterations\n",
+        report.iterations, report.energyBefore, report.energyAfter, report.seconds, report.assemblySeconds,
+        report.factorSeconds, report.lineSearchSeconds, report.factorizations, report.conjugateGradients);
     return Status::success();
   }
   {

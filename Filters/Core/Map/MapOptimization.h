@@ -52,7 +52,8 @@
 // the same; should the last ones come free, the barrier energy takes over.
 //
 // With the environment variable HT_OPTIMIZE_TRACE set, each Newton step prints one line
-// (eps, energy, step length, non-positive tets) and the run its timings on stderr.
+// (eps, energy, step length, non-positive tets, CG iterations, factorizations, and the
+// seconds of its assembly, CG and factorization) and the run its timings on stderr.
 #pragma once
 
 #include "Mesh.h"
@@ -67,12 +68,15 @@ struct MapOptimizationOptions
   double lambda = 1.0;         // weight of the volume term
   double initialChi = 0.1;     // chi at the worst tet for the first eps
   double minimumSigma = 0.1;   // least relative decrease of chi at the worst tet per step
+  double maximumSigma = 0.3;   // its cap as it doubles after full Newton steps
   int maxIterations = 200;     // Newton steps in all
   double tolerance = 1e-5;     // relative energy decrease at eps = 0 that ends the run
   int maxLineSearchHalvings = 40;
   // Newton systems are solved to this relative residual by conjugate gradients
   // preconditioned with the last factorization, and factored anew when that takes more
-  // than maxConjugateGradients iterations.
+  // than maxConjugateGradients iterations, when the residual's rate over the first
+  // quarter of them would not reach the tolerance within that many, or at once after a
+  // step that needed half of them (docs/decisions.md, section 25, "Session 9").
   double newtonTolerance = 1e-2;
   int maxConjugateGradients = 20;
   // Weight of the boundary triangles' barrier in their faces (against the tets' total of
