@@ -325,6 +325,11 @@ int vtkHTCuboidMap::RequestData(
   vtkHTCoreAdapter::setField(fields, "RepairRefinedTets", double(repair.pointsChanged ? repair.refinedTets : 0));
   vtkHTCoreAdapter::setField(fields, "RepairRefinedVertices", double(repair.pointsChanged ? repair.refinedVertices : 0));
   vtkHTCoreAdapter::setField(fields, "RepairRefineSeconds", repair.refineSeconds);
+  // Local untangling (Bijectivity.h, step 4b): regions optimized alone, the rest held.
+  vtkHTCoreAdapter::setField(fields, "RepairLocalRounds", double(repair.kept ? repair.localRounds : 0));
+  vtkHTCoreAdapter::setField(fields, "RepairLocalRoundsTried", double(repair.localRoundsTried));
+  vtkHTCoreAdapter::setField(fields, "RepairLocalTets", double(repair.kept ? repair.localTets : 0));
+  vtkHTCoreAdapter::setField(fields, "RepairLocalSeconds", repair.localSeconds);
   vtkHTCoreAdapter::setField(fields, "BordersRepaired", double(repair.boundary.bordersRepaired));
   vtkHTCoreAdapter::setField(fields, "Bijective", double(bijective));
   vtkHTCoreAdapter::setField(fields, "ScaleSeconds", map.scaleSeconds);

@@ -21,6 +21,9 @@
  * mask). The input's cell arrays are dropped then (the form gradients FormU, FormV, FormW
  * are recomputed). Field data: "RepairRefinedVertices", "RepairRefineRounds",
  * "RepairRefineRoundsTried", "RepairRefinedTets", "NonPositiveBeforeRefinement", "RepairRefineSeconds".
+ * Before any refinement, where tets stay non-positive after the flips, the regions around
+ * them are optimized alone, the rest of the map held: "RepairLocalRounds" (kept),
+ * "RepairLocalRoundsTried", "RepairLocalTets" (tets of the regions kept), "RepairLocalSeconds".
  */
 #ifndef vtkHTCuboidMap_h
 #define vtkHTCuboidMap_h

@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 namespace ht
@@ -257,6 +259,67 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
       ok = optimizeAgain(untangling, 0.7 + 0.1 * (1.0 - std::pow(0.5, round)));
       if (!ok)
         return ok;
+    }
+    // Where tets stay non-positive, the region around them alone: the whole map's
+    // continuation ended with them pressed flat (eps far below what the region needs to
+    // come free); a continuation of the region on its own, the rest of the map held, can
+    // unfold it. Regions grow by localRings rings a round; one is kept when the whole map
+    // has fewer non-positive tets after it (the tets outside it are unchanged).
+    for (int round = 0; round < options.localRounds && report.optimization.nonPositiveAfter > 0 &&
+         !report.optimization.timedOut;
+         ++round)
+    {
+      const auto localStart = std::chrono::steady_clock::now();
+      const std::vector<int> stuck = nonPositiveTets(mesh, masks, x);
+      if (stuck.empty())
+        break;
+      const std::vector<int> region = withRings(mesh, stuck, options.localRings * (round + 1));
+      MapOptimizationOptions local = withTimeLeft(untangling);
+      local.held.assign(size_t(mesh.points.rows()), 1);
+      std::vector<char> inRegion(size_t(mesh.tets.rows()), 0);
+      for (int t : region)
+      {
+        inRegion[size_t(t)] = 1;
+        for (int l = 0; l < 4; ++l)
+          local.held[size_t(mesh.tets(t, l))] = 0;
+      }
+      for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+        if (!inRegion[size_t(t)])
+          for (int l = 0; l < 4; ++l)
+            local.held[size_t(mesh.tets(t, l))] = 1;
+      Points y = x;
+      MapOptimizationReport localReport;
+      ok = optimizeMap(mesh, masks, scales, triangles, patchOfTriangle, y, localReport, local);
+      ++report.localRoundsTried;
+      report.localSeconds += since(localStart);
+      report.optimizeSeconds += since(localStart);
+      if (!ok)
+      {
+        restore();
+        return ok;
+      }
+      report.optimization.iterations += localReport.iterations;
+      report.optimization.factorizations += localReport.factorizations;
+      report.optimization.conjugateGradients += localReport.conjugateGradients;
+      report.optimization.timedOut = report.optimization.timedOut || localReport.timedOut;
+      const int after = int(nonPositiveTets(mesh, masks, y).size());
+      if (std::getenv("HT_OPTIMIZE_TRACE"))
+        std::fprintf(stderr, "local untangling: %zu stuck, %zu tets in the region, %d steps, %zu -> %d non-positive\n",
+          stuck.size(), region.size(), localReport.iterations, stuck.size(), after);
+      if (after < int(stuck.size()))
+      {
+        x = std::move(y);
+        ++report.localRounds;
+        report.localTets += int(region.size());
+        report.optimization.nonPositiveAfter = after;
+        if (after == 0)
+        {
+          // Every tet positive: the whole map at eps = 0 (its polish never ran).
+          ok = optimizeAgain(options.optimization, 0.8);
+          if (!ok)
+            return ok;
+        }
+      }
     }
     // Where tets still stay non-positive, no positions exist for this connectivity (or the
     // optimization cannot reach them): the mesh is refined there, the new vertices at the

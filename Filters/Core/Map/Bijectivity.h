@@ -8,6 +8,7 @@
 //      their faces (MapOptimization.h): folds and squeeze go together;
 //   4. where tets stay inverted (no positions of these vertices untangle them), the mesh
 //      is flipped there (TetFlips.h) and step 3 runs again, while each round leaves fewer;
+//   4b. where some stay, the region around them is optimized alone, the rest held;
 //   5. where tets still stay non-positive (no positions exist for the connectivity there),
 //      the mesh is refined around them (FlatElements.h, refineTets: every edge of them and
 //      of their neighbours split at its midpoint, the map unchanged) and step 3 runs again,
@@ -46,6 +47,16 @@ struct BijectivityOptions
   // end. At most refineRounds rounds; 0 keeps the vertices (the mesh then keeps its size).
   int refineRounds = 3;
   int refineRings = 1;
+  // Local untangling where tets stay non-positive after the flips, before any refinement:
+  // the tets within localRings rings of them (then twice, three times as many rings, at
+  // most localRounds regions) are optimized on their own, the rest of the map held
+  // (MapOptimizationOptions::held), eps from the region's own worst tet. A region is kept
+  // when the whole map has fewer non-positive tets after it; the stuck tets of a whole
+  // map's untangling are pressed flat where the rest has long converged (a fold of the
+  // fan around a cuboid edge on fandisk turned), and a fresh continuation of the region
+  // alone can undo that. 0 rounds: off.
+  int localRounds = 3;
+  int localRings = 3;
   // Refuse, before anything is optimized, a mesh whose estimated peak memory with the
   // optimized map exceeds the memory available (MemoryEstimate.h).
   bool checkMemory = true;
@@ -63,6 +74,10 @@ struct BijectivityReport
   int flips = 0;              // flips applied (TetFlips.h)
   double flipSeconds = 0;
   bool tetsChanged = false;   // the repaired map lives on other tets: mesh.tets changed
+  // Local untangling (step 4b): regions optimized alone, kept, tried; their seconds.
+  int localRounds = 0, localRoundsTried = 0;
+  int localTets = 0;          // tets in the regions kept
+  double localSeconds = 0;
   // Refinement (step 5), counted over the rounds kept:
   int nonPositiveBeforeRefinement = 0; // non-positive tets left by the flips (0: not needed)
   int refineRounds = 0;       // rounds kept

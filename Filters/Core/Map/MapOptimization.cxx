@@ -319,6 +319,8 @@ public:
         ++excluded_;
         continue;
       }
+      if (isHeld(mesh.tets(t, 0)) && isHeld(mesh.tets(t, 1)) && isHeld(mesh.tets(t, 2)) && isHeld(mesh.tets(t, 3)))
+        continue; // a constant of a local solve
       Term term;
       Eigen::Matrix3d edges;
       for (int l = 0; l < 4; ++l)
@@ -337,7 +339,7 @@ public:
     for (Eigen::Index i = 0; i < n_; ++i)
       for (int k = 0; k < 3; ++k)
         if (!((masks[size_t(i)] >> (2 * k)) & 3u) &&
-          !(surfaceOnly && !masks[size_t(i)]))
+          !(surfaceOnly && !masks[size_t(i)]) && !isHeld(int(i)))
           dof_[size_t(3 * i + k)] = freeCount_++;
   }
 
@@ -361,7 +363,7 @@ public:
     }
     for (Eigen::Index f = 0; f < triangles.rows(); ++f)
     {
-      if (!(areas[size_t(f)] > 0))
+      if (!(areas[size_t(f)] > 0) || (isHeld(triangles(f, 0)) && isHeld(triangles(f, 1)) && isHeld(triangles(f, 2))))
         continue;
       const int patch = patches[size_t(f)], axis = patch / 2;
       const bool positive = patch % 2 == 0;
@@ -387,6 +389,7 @@ public:
     }
   }
 
+  bool isHeld(int vertex) const { return !options_.held.empty() && options_.held[size_t(vertex)]; }
   int freeCount() const { return freeCount_; }
   int termCount() const { return int(terms_.size()); }
   int triangleCount() const { return int(triangles_.size()); }
@@ -748,6 +751,8 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
     return Status::failure("map optimization: sizes of mesh, masks, map or boundary labels disagree");
   if (!(scales.minCoeff() > 0))
     return Status::failure("map optimization: the cuboid's scales must be positive");
+  if (!options.held.empty() && Eigen::Index(options.held.size()) != n)
+    return Status::failure("map optimization: the held vertices' flags do not match the mesh");
   for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
     for (int l = 0; l < 4; ++l)
       if (mesh.tets(t, l) < 0 || mesh.tets(t, l) >= n)

@@ -95,6 +95,11 @@ struct MapOptimizationOptions
   // the solid's optimization (Bijectivity.h); report.tets is 0 and the tets' figures are
   // the input's.
   bool surfaceOnly = false;
+  // #V flags or empty: vertices whose every coordinate stays where it is, and tets and
+  // boundary triangles with only such vertices left out of the energy. A local solve: the
+  // rest of the map held, the region between optimized on its own (Bijectivity.h, the
+  // local untangling), its eps from its own worst tet.
+  std::vector<char> held;
   // Seconds the optimization may take (0: no limit). No Newton step starts after it: the
   // map is returned as the last step left it (report.timedOut), with every promise of
   // optimizeMap kept, so a batch job gets the best map it had time for.

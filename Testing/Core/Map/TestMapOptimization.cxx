@@ -201,6 +201,48 @@ TEST(MapOptimization, ClearsInteriorFoldsAndKeepsFixedCoordinatesExact)
   EXPECT_LT(q.maxMips / 3.0, 1.5);
 }
 
+// A local solve (MapOptimizationOptions::held, the Bijectivity repair's local untangling):
+// a fold in the middle of the cube, the vertices away from it held. The region between
+// comes untangled; the held vertices do not move by a bit; the energy has only the tets
+// that touch a free vertex.
+TEST(MapOptimization, HeldVerticesStayAndTheRegionBetweenIsUntangled)
+{
+  Cube c;
+  ht::Points x = c.identity();
+  const Eigen::RowVector3d centre(0.5, 0.5, 0.5);
+  std::vector<char> held(size_t(x.rows()), 1);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> d(-0.3, 0.3);
+  int free = 0;
+  for (Eigen::Index i = 0; i < x.rows(); ++i)
+    if ((c.mesh.points.row(i) - centre).norm() < 0.3)
+    {
+      held[size_t(i)] = 0;
+      ++free;
+      for (int k = 0; k < 3; ++k)
+        x(i, k) += d(random) * c.scales[k];
+    }
+  ASSERT_GT(free, 5);
+  ASSERT_GT(ht::measureMapQuality(c.mesh, x).inverted, 5);
+  const ht::Points start = x;
+  ht::MapOptimizationOptions options;
+  options.held = held;
+  ht::MapOptimizationReport report;
+  const ht::Status ok = ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, x, report, options);
+  ASSERT_TRUE(ok.ok) << ok.message;
+  EXPECT_EQ(ht::measureMapQuality(c.mesh, x).inverted, 0);
+  EXPECT_EQ(report.nonPositiveAfter, 0);
+  EXPECT_EQ(report.freeVariables, 3 * free);
+  EXPECT_LT(report.tets, c.mesh.tets.rows() / 2);
+  for (Eigen::Index i = 0; i < x.rows(); ++i)
+    if (held[size_t(i)])
+      for (int k = 0; k < 3; ++k)
+        ASSERT_EQ(x(i, k), start(i, k)) << "held vertex " << i << " moved";
+  // A held vertex count that does not match the mesh is refused.
+  options.held.pop_back();
+  EXPECT_FALSE(ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, x, report, options).ok);
+}
+
 TEST(MapOptimization, StopsAtItsTimeLimitWithItsPromisesKept)
 {
   Cube c;
