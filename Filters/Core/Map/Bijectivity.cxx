@@ -289,7 +289,7 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
             local.held[size_t(mesh.tets(t, l))] = 1;
       Points y = x;
       MapOptimizationReport localReport;
-      ok = optimizeMap(mesh, masks, scales, triangles, patchOfTriangle, y, localReport, local);
+      ok = optimizeMap(mesh, masks, scales, triangles, patchOfTriangle, y, localReport, local, stage(0.8, 0.8));
       ++report.localRoundsTried;
       report.localSeconds += since(localStart);
       report.optimizeSeconds += since(localStart);
