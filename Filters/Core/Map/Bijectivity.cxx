@@ -211,6 +211,13 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
     report.optimizeSeconds = since(stageStart);
     if (!ok)
       return ok;
+    // A further run's effort added to the report's.
+    const auto addEffort = [&](const MapOptimizationReport& more) {
+      report.optimization.iterations += more.iterations;
+      report.optimization.factorizations += more.factorizations;
+      report.optimization.conjugateGradients += more.conjugateGradients;
+      report.optimization.timedOut = report.optimization.timedOut || more.timedOut;
+    };
     // The optimization once more (after flips, or to polish), its figures added up.
     const auto optimizeAgain = [&](const MapOptimizationOptions& o, double from) -> Status {
       MapOptimizationReport again;
@@ -223,15 +230,12 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
         restore();
         return status;
       }
-      report.optimization.iterations += again.iterations;
-      report.optimization.factorizations += again.factorizations;
-      report.optimization.conjugateGradients += again.conjugateGradients;
+      addEffort(again);
       report.optimization.nonPositiveAfter = again.nonPositiveAfter;
       report.optimization.energyAfter = again.energyAfter;
       report.optimization.minJacobianAfter = again.minJacobianAfter;
       report.optimization.finalEpsilon = again.finalEpsilon;
       report.optimization.stalled = again.stalled;
-      report.optimization.timedOut = report.optimization.timedOut || again.timedOut;
       return status;
     };
     // Where no positions of these vertices untangle a tet, the connectivity changes:
@@ -298,10 +302,7 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
         restore();
         return ok;
       }
-      report.optimization.iterations += localReport.iterations;
-      report.optimization.factorizations += localReport.factorizations;
-      report.optimization.conjugateGradients += localReport.conjugateGradients;
-      report.optimization.timedOut = report.optimization.timedOut || localReport.timedOut;
+      addEffort(localReport);
       const int after = int(nonPositiveTets(mesh, masks, y).size());
       if (std::getenv("HT_OPTIMIZE_TRACE"))
         std::fprintf(stderr, "local untangling: %zu stuck, %zu tets in the region, %d steps, %zu -> %d non-positive\n",
