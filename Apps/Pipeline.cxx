@@ -247,6 +247,9 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("repair_local_rounds", (long long)fieldNumber(f, "RepairLocalRounds"));
   json.value("repair_local_rounds_tried", (long long)fieldNumber(f, "RepairLocalRoundsTried"));
   json.value("repair_local_tets", (long long)fieldNumber(f, "RepairLocalTets"));
+  json.value("repair_pressed_tets", (long long)fieldNumber(f, "RepairPressedTets"));
+  json.value("repair_pressed_region_tets", (long long)fieldNumber(f, "RepairPressedRegionTets"));
+  json.value("repair_pressed_iterations", (long long)fieldNumber(f, "RepairPressedIterations"));
   json.value("flat_tetrahedra", (long long)fieldNumber(f, "FlatTetrahedra"));
   json.value("flat_by_construction", (long long)fieldNumber(f, "FlatByConstruction"));
   json.value("flat_elements_before_split", (long long)fieldNumber(f, "FlatElementsBefore"));
@@ -337,6 +340,7 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("repair_flips", fieldNumber(f, "RepairFlipSeconds"));
   json.value("repair_refine", fieldNumber(f, "RepairRefineSeconds"));
   json.value("repair_local", fieldNumber(f, "RepairLocalSeconds"));
+  json.value("repair_pressed", fieldNumber(f, "RepairPressedSeconds"));
   json.value("repair_optimize", fieldNumber(f, "OptimizationSeconds"));
   json.value("cuboid_stage", result.secondsCuboid);
   json.value("total", totalSeconds);

@@ -330,6 +330,10 @@ int vtkHTCuboidMap::RequestData(
   vtkHTCoreAdapter::setField(fields, "RepairLocalRoundsTried", double(repair.localRoundsTried));
   vtkHTCoreAdapter::setField(fields, "RepairLocalTets", double(repair.kept ? repair.localTets : 0));
   vtkHTCoreAdapter::setField(fields, "RepairLocalSeconds", repair.localSeconds);
+  vtkHTCoreAdapter::setField(fields, "RepairPressedTets", double(repair.optimization.pressedTets));
+  vtkHTCoreAdapter::setField(fields, "RepairPressedRegionTets", double(repair.optimization.pressedRegionTets));
+  vtkHTCoreAdapter::setField(fields, "RepairPressedIterations", double(repair.optimization.pressedIterations));
+  vtkHTCoreAdapter::setField(fields, "RepairPressedSeconds", repair.optimization.pressedSeconds);
   vtkHTCoreAdapter::setField(fields, "BordersRepaired", double(repair.boundary.bordersRepaired));
   vtkHTCoreAdapter::setField(fields, "Bijective", double(bijective));
   vtkHTCoreAdapter::setField(fields, "ScaleSeconds", map.scaleSeconds);

@@ -24,6 +24,9 @@
  * Before any refinement, where tets stay non-positive after the flips, the regions around
  * them are optimized alone, the rest of the map held: "RepairLocalRounds" (kept),
  * "RepairLocalRoundsTried", "RepairLocalTets" (tets of the regions kept), "RepairLocalSeconds".
+ * Where tets are pressed nearly flat (volume ratio below 1e-3) when the barrier phase starts,
+ * the region around them is optimized alone first: "RepairPressedTets", "RepairPressedRegionTets",
+ * "RepairPressedIterations" (its Newton steps, counted in RepairIterations too), "RepairPressedSeconds".
  */
 #ifndef vtkHTCuboidMap_h
 #define vtkHTCuboidMap_h

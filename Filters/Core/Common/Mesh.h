@@ -12,6 +12,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <vector>
+
 namespace ht
 {
 using Points = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
@@ -50,4 +52,12 @@ inline int oppositePatch(int patch)
 
 // Human-readable patch name ("front", ...), "invalid" for out-of-range values.
 const char* patchName(int patch);
+
+// The tets within `rings` rings of `seeds` (a ring: every tet sharing a vertex with the
+// ones so far), the seeds included, sorted.
+std::vector<int> tetsWithinRings(const TetMesh& mesh, std::vector<int> seeds, int rings);
+
+// #V flags for a local solve on `region` (tets): 1 for every vertex of a tet outside it,
+// 0 for the others, so that only the region's inside vertices move.
+std::vector<char> heldOutside(const TetMesh& mesh, const std::vector<int>& region);
 }

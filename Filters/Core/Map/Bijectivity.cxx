@@ -49,36 +49,6 @@ std::vector<int> nonPositiveTets(
   }
   return bad;
 }
-
-// The tets within `rings` rings of `seeds` (a ring: every tet sharing a vertex), seeds
-// included, sorted.
-std::vector<int> withRings(const TetMesh& mesh, std::vector<int> seeds, int rings)
-{
-  const Eigen::Index n = mesh.points.rows();
-  std::vector<std::vector<int>> tetsOf(static_cast<size_t>(n));
-  if (rings > 0)
-    for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
-      for (int k = 0; k < 4; ++k)
-        tetsOf[size_t(mesh.tets(t, k))].push_back(int(t));
-  std::vector<char> chosen(size_t(mesh.tets.rows()), 0);
-  for (int t : seeds)
-    chosen[size_t(t)] = 1;
-  for (int ring = 0; ring < rings; ++ring)
-  {
-    std::vector<int> next;
-    for (int t : seeds)
-      for (int k = 0; k < 4; ++k)
-        for (int u : tetsOf[size_t(mesh.tets(t, k))])
-          if (!chosen[size_t(u)])
-          {
-            chosen[size_t(u)] = 1;
-            next.push_back(u);
-          }
-    seeds.insert(seeds.end(), next.begin(), next.end());
-  }
-  std::sort(seeds.begin(), seeds.end());
-  return seeds;
-}
 }
 
 Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
@@ -216,6 +186,10 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
       report.optimization.iterations += more.iterations;
       report.optimization.factorizations += more.factorizations;
       report.optimization.conjugateGradients += more.conjugateGradients;
+      report.optimization.pressedTets += more.pressedTets;
+      report.optimization.pressedRegionTets += more.pressedRegionTets;
+      report.optimization.pressedIterations += more.pressedIterations;
+      report.optimization.pressedSeconds += more.pressedSeconds;
       report.optimization.timedOut = report.optimization.timedOut || more.timedOut;
     };
     // The optimization once more (after flips, or to polish), its figures added up.
@@ -277,20 +251,9 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
       const std::vector<int> stuck = nonPositiveTets(mesh, masks, x);
       if (stuck.empty())
         break;
-      const std::vector<int> region = withRings(mesh, stuck, options.localRings * (round + 1));
+      const std::vector<int> region = tetsWithinRings(mesh, stuck, options.localRings * (round + 1));
       MapOptimizationOptions local = withTimeLeft(untangling);
-      local.held.assign(size_t(mesh.points.rows()), 1);
-      std::vector<char> inRegion(size_t(mesh.tets.rows()), 0);
-      for (int t : region)
-      {
-        inRegion[size_t(t)] = 1;
-        for (int l = 0; l < 4; ++l)
-          local.held[size_t(mesh.tets(t, l))] = 0;
-      }
-      for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
-        if (!inRegion[size_t(t)])
-          for (int l = 0; l < 4; ++l)
-            local.held[size_t(mesh.tets(t, l))] = 1;
+      local.held = heldOutside(mesh, region);
       Points y = x;
       MapOptimizationReport localReport;
       ok = optimizeMap(mesh, masks, scales, triangles, patchOfTriangle, y, localReport, local, stage(0.8, 0.8));
@@ -338,7 +301,7 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
       const std::vector<int> stuck = nonPositiveTets(mesh, masks, x);
       if (stuck.empty())
         break; // non-positive in floating point only: nothing the exact predicate sees
-      const std::vector<int> chosen = withRings(mesh, stuck, options.refineRings);
+      const std::vector<int> chosen = tetsWithinRings(mesh, stuck, options.refineRings);
       ++report.refineRoundsTried;
       // The state before the round, restored when it does not help.
       const TetMesh meshBefore = mesh;

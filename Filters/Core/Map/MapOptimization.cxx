@@ -248,6 +248,7 @@ Eigen::Vector2d gradientOf(const TriangleTerm& t, int l)
 struct Term
 {
   int v[4];
+  int tet; // its row in mesh.tets
   double weight;
   Eigen::Matrix3d gradients; // column l: gradient of the barycentric coordinate of vertex l+1... see grad()
   Eigen::Vector3d gradient0;
@@ -325,6 +326,7 @@ public:
       Eigen::Matrix3d edges;
       for (int l = 0; l < 4; ++l)
         term.v[l] = mesh.tets(t, l);
+      term.tet = int(t);
       for (int l = 0; l < 3; ++l)
         edges.col(l) = scale * (mesh.points.row(term.v[l + 1]) - mesh.points.row(term.v[0])).transpose();
       // J = P inverse(edges): the rows of inverse(edges) are the barycentric gradients.
@@ -394,6 +396,16 @@ public:
   int termCount() const { return int(terms_.size()); }
   int triangleCount() const { return int(triangles_.size()); }
   int excludedCount() const { return excluded_; }
+
+  // The tets (rows of mesh.tets) of the energy whose det J is below threshold.
+  std::vector<int> tetsBelow(const Points& x, double threshold) const
+  {
+    std::vector<int> tets;
+    for (const Term& term : terms_)
+      if (jacobianOf(term, x).determinant() < threshold)
+        tets.push_back(term.tet);
+    return tets;
+  }
 
   // For the trace: the tet of least det J, its vertices' patch masks and free coordinates.
   std::string describeWorst(const Points& x, const std::vector<unsigned char>& masks) const
@@ -1104,6 +1116,38 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       // Every tet is positive: the barrier energy itself (eps = 0), whose Newton steps
       // see the walls that the line search enforces.
       eps = 0;
+      if (options.held.empty() && minDet < options.pressedDeterminant)
+      {
+        // Tets pressed nearly flat (an untangling that ended with a few stuck ones, flips
+        // that turned them barely positive): the barrier lifts a det by half of itself a
+        // Newton step, so from 1e-10 that is dozens of steps of the whole map. The region
+        // around them first, alone, the rest held: the same steps on a small system.
+        const auto pressedStart = std::chrono::steady_clock::now();
+        const double leastBefore = minDet;
+        const std::vector<int> pressed = sliding.tetsBelow(x, options.pressedDeterminant);
+        const std::vector<int> region = tetsWithinRings(mesh, pressed, options.pressedRings);
+        MapOptimizationOptions local = options;
+        local.held = heldOutside(mesh, region);
+        Optimizer around(mesh, masks, scales, local);
+        around.setTriangles(mesh.points, boundaryTriangles, patchOfTriangle, scales, options.boundaryWeight);
+        const int iterationsBefore = report.iterations;
+        const Status ok = run(around, 0, false, 0.6, 0.6);
+        if (!ok)
+          return ok;
+        report.pressedTets = int(pressed.size());
+        report.pressedRegionTets = int(region.size());
+        report.pressedIterations = report.iterations - iterationsBefore;
+        report.pressedSeconds = secondsSince(pressedStart);
+        if (std::getenv("HT_OPTIMIZE_TRACE"))
+        {
+          double least = 0;
+          sliding.energy(x, 0.0, &least);
+          std::fprintf(stderr, "pressed tets: %d below %g, region %d tets, %d steps, %.2f s, least det %.3g -> %.3g\n",
+            report.pressedTets, options.pressedDeterminant, report.pressedRegionTets, report.pressedIterations,
+            report.pressedSeconds, leastBefore, least);
+        }
+        eps = 0;
+      }
       const Status ok = run(sliding, 0, false, 0.6, 1.0);
       if (!ok)
         return ok;

@@ -86,6 +86,11 @@ struct MapOptimizationOptions
   // above; progressDecrease: the relative energy decrease of a step that is progress).
   int stallIterations = 15;
   double progressDecrease = 1e-2;
+  // Before phase (2), where tets have det J below pressedDeterminant (the volume ratio;
+  // 1e-3 is the least one a map should have): the tets within pressedRings rings of them
+  // are optimized alone at eps = 0 first, the rest held, then the whole map. 0: off.
+  double pressedDeterminant = 1e-3;
+  int pressedRings = 3;
   // Where tets stay inverted after phase (2): optimize the rest at the last eps (phase 3
   // with them allowed). Off, the map is returned as (2) left it: the caller flips first.
   bool polishTangled = true;
@@ -121,6 +126,10 @@ struct MapOptimizationReport
   double finalEpsilon = 0;
   bool stalled = false;     // no step decreased the energy
   bool timedOut = false;    // stopped by timeLimitSeconds
+  // The pressed tets' region before phase (2) (pressedDeterminant): tets below it, tets in
+  // the region, its Newton steps (in iterations too) and seconds; 0 when not needed.
+  int pressedTets = 0, pressedRegionTets = 0, pressedIterations = 0;
+  double pressedSeconds = 0;
   double assemblySeconds = 0, factorSeconds = 0, lineSearchSeconds = 0, seconds = 0; // factorSeconds: factorizations and CG
 };
 

@@ -243,6 +243,58 @@ TEST(MapOptimization, HeldVerticesStayAndTheRegionBetweenIsUntangled)
   EXPECT_FALSE(ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, x, report, options).ok);
 }
 
+// A tet pressed nearly flat (det J 1e-10, every tet positive: what an untangling that ends
+// with stuck tets leaves after the flips). The barrier lifts a det by about half of itself
+// a Newton step, so the whole map would take dozens of steps; the region around it is
+// optimized alone first (pressedDeterminant), and the whole map then takes a few.
+TEST(MapOptimization, APressedTetIsLiftedInItsRegionFirst)
+{
+  Cube c;
+  ht::Points x = c.identity();
+  // The interior vertex nearest the centre, moved to just above the face of one of its
+  // tets opposite it (the star of a vertex of this grid is convex).
+  Eigen::Index v = -1;
+  for (Eigen::Index i = 0; i < x.rows(); ++i)
+    if (c.masks[size_t(i)] == 0 &&
+      (v < 0 || (c.mesh.points.row(i) - Eigen::RowVector3d(0.5, 0.5, 0.5)).norm() <
+          (c.mesh.points.row(v) - Eigen::RowVector3d(0.5, 0.5, 0.5)).norm()))
+      v = i;
+  ASSERT_GE(v, 0);
+  Eigen::Index tet = -1;
+  for (Eigen::Index t = 0; t < c.mesh.tets.rows() && tet < 0; ++t)
+    for (int l = 0; l < 4; ++l)
+      if (c.mesh.tets(t, l) == v)
+        tet = t;
+  ASSERT_GE(tet, 0);
+  Eigen::RowVector3d centroid = Eigen::RowVector3d::Zero();
+  for (int l = 0; l < 4; ++l)
+    if (c.mesh.tets(tet, l) != v)
+      centroid += x.row(c.mesh.tets(tet, l)) / 3.0;
+  x.row(v) = centroid + 1e-10 * (x.row(v) - centroid);
+  const ht::MapQuality start = ht::measureMapQuality(c.mesh, x);
+  ASSERT_EQ(start.inverted, 0);
+  ht::MapOptimizationReport lifted, whole;
+  ht::Points y = x;
+  ASSERT_TRUE(ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, x, lifted).ok);
+  ht::MapOptimizationOptions off;
+  off.pressedDeterminant = 0;
+  ASSERT_TRUE(ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, y, whole, off).ok);
+  EXPECT_LT(lifted.minJacobianBefore, 1e-8);
+  EXPECT_GE(lifted.pressedTets, 1);
+  EXPECT_GT(lifted.pressedRegionTets, lifted.pressedTets);
+  EXPECT_LT(lifted.pressedRegionTets, c.mesh.tets.rows());
+  EXPECT_GT(lifted.pressedIterations, 0);
+  EXPECT_EQ(whole.pressedTets, 0);
+  // Fewer steps of the whole map, the same optimum.
+  EXPECT_LT(lifted.iterations - lifted.pressedIterations, whole.iterations / 2)
+    << lifted.iterations << " steps with " << lifted.pressedIterations << " in the region, " << whole.iterations
+    << " without";
+  EXPECT_NEAR(lifted.energyAfter, whole.energyAfter, 1e-4 * whole.energyAfter);
+  EXPECT_GT(lifted.minJacobianAfter, 0.1);
+  EXPECT_EQ(ht::measureMapQuality(c.mesh, x).inverted, 0);
+  EXPECT_EQ(offFace(c.masks, c.scales, x), 0);
+}
+
 TEST(MapOptimization, StopsAtItsTimeLimitWithItsPromisesKept)
 {
   Cube c;
