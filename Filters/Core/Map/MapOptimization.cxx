@@ -1126,27 +1126,32 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
         const double leastBefore = minDet;
         const std::vector<int> pressed = sliding.tetsBelow(x, options.pressedDeterminant);
         const std::vector<int> region = tetsWithinRings(mesh, pressed, options.pressedRings);
-        MapOptimizationOptions local = options;
-        local.held = heldOutside(mesh, region);
-        Optimizer around(mesh, masks, scales, local);
-        around.setTriangles(mesh.points, boundaryTriangles, patchOfTriangle, scales, options.boundaryWeight);
-        const int iterationsBefore = report.iterations;
-        const Status ok = run(around, 0, false, 0.6, 0.6);
-        if (!ok)
-          return ok;
-        report.pressedTets = int(pressed.size());
-        report.pressedRegionTets = int(region.size());
-        report.pressedIterations = report.iterations - iterationsBefore;
-        report.pressedSeconds = secondsSince(pressedStart);
-        if (std::getenv("HT_OPTIMIZE_TRACE"))
+        if (2 * region.size() < size_t(mesh.tets.rows()))
         {
-          double least = 0;
-          sliding.energy(x, 0.0, &least);
-          std::fprintf(stderr, "pressed tets: %d below %g, region %d tets, %d steps, %.2f s, least det %.3g -> %.3g\n",
-            report.pressedTets, options.pressedDeterminant, report.pressedRegionTets, report.pressedIterations,
-            report.pressedSeconds, leastBefore, least);
+          MapOptimizationOptions local = options;
+          local.held = heldOutside(mesh, region);
+          Optimizer around(mesh, masks, scales, local);
+          around.setTriangles(mesh.points, boundaryTriangles, patchOfTriangle, scales, options.boundaryWeight);
+          // Its steps do not count against the whole map's maxIterations (added at the end).
+          const int iterationsBefore = report.iterations;
+          const Status ok = run(around, 0, false, 0.6, 0.6);
+          if (!ok)
+            return ok;
+          report.pressedTets = int(pressed.size());
+          report.pressedRegionTets = int(region.size());
+          report.pressedIterations = report.iterations - iterationsBefore;
+          report.iterations = iterationsBefore;
+          report.pressedSeconds = secondsSince(pressedStart);
+          if (std::getenv("HT_OPTIMIZE_TRACE"))
+          {
+            double least = 0;
+            sliding.energy(x, 0.0, &least);
+            std::fprintf(stderr, "pressed tets: %d below %g, region %d tets, %d steps, %.2f s, least det %.3g -> %.3g\n",
+              report.pressedTets, options.pressedDeterminant, report.pressedRegionTets, report.pressedIterations,
+              report.pressedSeconds, leastBefore, least);
+          }
+          eps = 0;
         }
-        eps = 0;
       }
       const Status ok = run(sliding, 0, false, 0.6, 1.0);
       if (!ok)
@@ -1164,6 +1169,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
           return ok;
       }
     }
+    report.iterations += report.pressedIterations;
     report.finalEpsilon = eps;
     report.energyAfter = sliding.energy(x, 0.0, &minDet, &report.nonPositiveAfter);
     report.minJacobianAfter = minDet;

@@ -69,6 +69,12 @@ struct Cube
   ht::Triangles triangles;
   std::vector<int> patches;
   Cube() { boundaryLabels(mesh, masks, triangles, patches); }
+  explicit Cube(int cells)
+    : mesh(ht::testing::unitCubeTets(cells))
+    , masks(ht::testing::cubeFaceMasks(mesh))
+  {
+    boundaryLabels(mesh, masks, triangles, patches);
+  }
   ht::Points identity() const { return mesh.points * scales.asDiagonal(); }
 };
 }
@@ -249,7 +255,7 @@ TEST(MapOptimization, HeldVerticesStayAndTheRegionBetweenIsUntangled)
 // optimized alone first (pressedDeterminant), and the whole map then takes a few.
 TEST(MapOptimization, APressedTetIsLiftedInItsRegionFirst)
 {
-  Cube c;
+  Cube c(10); // the region of 3 rings is then a small part of the cube
   ht::Points x = c.identity();
   // The interior vertex nearest the centre, moved to just above the face of one of its
   // tets opposite it (the star of a vertex of this grid is convex).
