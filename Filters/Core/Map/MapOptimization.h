@@ -46,9 +46,10 @@
 // step, or a full step that changed a count of more than twice the fewest.
 // (2) From a map with every tet positive: eps = 0 (the barrier energy), no step may make a
 // tet non-positive, until the energy's relative decrease stays below tolerance for two
-// steps. Tets pressed nearly flat (pressedDeterminant) are lifted in their region first. A map that is already positive starts at (2). (3) Where tets stay non-positive
-// after (1) (report.stalled), with polishTangled: (2) at the last eps instead, which stays
-// fixed, no step adding a non-positive tet, so that the rest of the map is optimized all
+// steps; tets pressed nearly flat (pressedDeterminant) are lifted in their region first.
+// A map that is already positive starts at (2). (3) Where tets stay non-positive after (1)
+// (report.stalled), with polishTangled: (2) at the last eps instead, which stays fixed,
+// no step adding a non-positive tet, so that the rest of the map is optimized all
 // the same; should the last ones come free, the barrier energy takes over.
 //
 // With the environment variable HT_OPTIMIZE_TRACE set, each Newton step prints one line
@@ -89,8 +90,8 @@ struct MapOptimizationOptions
   // Before phase (2), where tets have det J below pressedDeterminant (the volume ratio;
   // 1e-3 is the least one a map should have): the tets within pressedRings rings of them
   // are optimized alone at eps = 0 first, the rest held, then the whole map; only where
-  // that region is less than half the tets (else it is the whole map's work anyway), and
-  // with its own budget of maxIterations. 0: off.
+  // that region is less than half the tets (else it is the whole map's work anyway); its
+  // steps do not count against the whole map's maxIterations. 0: off.
   double pressedDeterminant = 1e-3;
   int pressedRings = 3;
   // Where tets stay inverted after phase (2): optimize the rest at the last eps (phase 3
