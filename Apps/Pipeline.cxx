@@ -250,6 +250,8 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("repair_pressed_tets", (long long)fieldNumber(f, "RepairPressedTets"));
   json.value("repair_pressed_region_tets", (long long)fieldNumber(f, "RepairPressedRegionTets"));
   json.value("repair_pressed_iterations", (long long)fieldNumber(f, "RepairPressedIterations"));
+  json.value("repair_flip_checks", (long long)fieldNumber(f, "RepairFlipChecks"));
+  json.value("repair_flip_check_stops", (long long)fieldNumber(f, "RepairFlipCheckStops"));
   json.value("flat_tetrahedra", (long long)fieldNumber(f, "FlatTetrahedra"));
   json.value("flat_by_construction", (long long)fieldNumber(f, "FlatByConstruction"));
   json.value("flat_elements_before_split", (long long)fieldNumber(f, "FlatElementsBefore"));

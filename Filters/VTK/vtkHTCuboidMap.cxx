@@ -334,6 +334,8 @@ int vtkHTCuboidMap::RequestData(
   vtkHTCoreAdapter::setField(fields, "RepairPressedRegionTets", double(repair.optimization.pressedRegionTets));
   vtkHTCoreAdapter::setField(fields, "RepairPressedIterations", double(repair.optimization.pressedIterations));
   vtkHTCoreAdapter::setField(fields, "RepairPressedSeconds", repair.optimization.pressedSeconds);
+  vtkHTCoreAdapter::setField(fields, "RepairFlipChecks", double(repair.flipChecks));
+  vtkHTCoreAdapter::setField(fields, "RepairFlipCheckStops", double(repair.flipCheckStops));
   vtkHTCoreAdapter::setField(fields, "BordersRepaired", double(repair.boundary.bordersRepaired));
   vtkHTCoreAdapter::setField(fields, "Bijective", double(bijective));
   vtkHTCoreAdapter::setField(fields, "ScaleSeconds", map.scaleSeconds);

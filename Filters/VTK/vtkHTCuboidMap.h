@@ -27,6 +27,9 @@
  * Where tets are pressed nearly flat (volume ratio below 1e-3) when the barrier phase starts,
  * the region around them is optimized alone first: "RepairPressedTets", "RepairPressedRegionTets",
  * "RepairPressedIterations" (its Newton steps, counted in RepairIterations too), "RepairPressedSeconds".
+ * Where the untangling stalls with tets left, the flips are tried on a copy after each
+ * such step, and end the untangling when they clear every tet left: "RepairFlipChecks"
+ * (tries), "RepairFlipCheckStops" (untanglings so ended).
  */
 #ifndef vtkHTCuboidMap_h
 #define vtkHTCuboidMap_h

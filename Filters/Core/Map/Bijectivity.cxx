@@ -167,6 +167,20 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
     // The polish of a map that stays tangled comes last, after the flips.
     MapOptimizationOptions untangling = options.optimization;
     untangling.polishTangled = false;
+    // Where the untangling's count stops falling, the flips are tried on a copy: when they
+    // clear every tet left, the untangling ends there and the flips below take over (the
+    // steps that would follow only press those tets flatter).
+    // Only where flips follow: the first run and the flip rounds' (the refinement's and the
+    // local regions' runs have no flips after them).
+    MapOptimizationOptions beforeFlips = untangling;
+    if (options.flipRounds > 0 && options.flipsEndStalls)
+      beforeFlips.stuckCheck = [&](const Points& y) {
+        TetMesh trial = mesh;
+        FlipReport flips;
+        if (!flipToUntangle(trial, y, masks, flips, options.flips) || flips.flips() == 0)
+          return false;
+        return nonPositiveTets(trial, masks, y).empty();
+      };
     // The time limit holds for all rounds: each gets what the ones before left.
     const double timeLimit = options.optimization.timeLimitSeconds;
     const auto withTimeLeft = [&](MapOptimizationOptions o) {
@@ -177,10 +191,12 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
     };
     stageStart = std::chrono::steady_clock::now();
     ok = optimizeMap(mesh, masks, scales, triangles, patchOfTriangle, x, report.optimization,
-      withTimeLeft(untangling), stage(0.1, 0.7));
+      withTimeLeft(beforeFlips), stage(0.1, 0.7));
     report.optimizeSeconds = since(stageStart);
     if (!ok)
       return ok;
+    report.flipChecks = report.optimization.stuckChecks;
+    report.flipCheckStops = report.optimization.endedByStuckCheck ? 1 : 0;
     // A further run's effort added to the report's.
     const auto addEffort = [&](const MapOptimizationReport& more) {
       report.optimization.iterations += more.iterations;
@@ -190,6 +206,7 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
       report.optimization.pressedRegionTets += more.pressedRegionTets;
       report.optimization.pressedIterations += more.pressedIterations;
       report.optimization.pressedSeconds += more.pressedSeconds;
+      report.optimization.stuckChecks += more.stuckChecks;
       report.optimization.timedOut = report.optimization.timedOut || more.timedOut;
     };
     // The optimization once more (after flips, or to polish), its figures added up.
@@ -205,21 +222,26 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
         return status;
       }
       addEffort(again);
+      report.flipChecks += again.stuckChecks;
+      report.flipCheckStops += again.endedByStuckCheck ? 1 : 0;
       report.optimization.nonPositiveAfter = again.nonPositiveAfter;
       report.optimization.energyAfter = again.energyAfter;
       report.optimization.minJacobianAfter = again.minJacobianAfter;
       report.optimization.finalEpsilon = again.finalEpsilon;
       report.optimization.stalled = again.stalled;
+      report.optimization.endedByStuckCheck = again.endedByStuckCheck;
       return status;
     };
     // Where no positions of these vertices untangle a tet, the connectivity changes:
     // topological flips valid in both spaces (TetFlips.h), then the optimization again
     // on the flipped mesh (same vertices, same boundary).
-    // Rounds go on while each leaves fewer non-positive tets than the one before, at most
+    // Rounds go on while each leaves fewer non-positive tets than the one before, or the run
+    // before it ended because the flips clear what it left (stuckCheck), at most
     // flipRounds.
     for (int round = 0, previous = std::numeric_limits<int>::max();
          round < options.flipRounds && report.optimization.nonPositiveAfter > 0 &&
-         report.optimization.nonPositiveAfter < previous && !report.optimization.timedOut;
+         (report.optimization.nonPositiveAfter < previous || report.optimization.endedByStuckCheck) &&
+         !report.optimization.timedOut;
          ++round)
     {
       previous = report.optimization.nonPositiveAfter;
@@ -234,7 +256,8 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
       report.flipSeconds += flips.seconds;
       if (flips.flips() == 0)
         break;
-      ok = optimizeAgain(untangling, 0.7 + 0.1 * (1.0 - std::pow(0.5, round)));
+      ok = optimizeAgain(round + 1 < options.flipRounds ? beforeFlips : untangling,
+        0.7 + 0.1 * (1.0 - std::pow(0.5, round)));
       if (!ok)
         return ok;
     }

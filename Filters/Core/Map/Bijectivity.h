@@ -8,6 +8,8 @@
 //      their faces (MapOptimization.h): folds and squeeze go together;
 //   4. where tets stay inverted (no positions of these vertices untangle them), the mesh
 //      is flipped there (TetFlips.h) and step 3 runs again, while each round leaves fewer;
+//      the flips are tried on a copy at each step of 3 that makes no progress, and step 3
+//      ends there when they would clear every tet left (flipsEndStalls);
 //   4b. where some stay, the region around them is optimized alone, the rest held;
 //   5. where tets still stay non-positive (no positions exist for the connectivity there),
 //      the mesh is refined around them (FlatElements.h, refineTets: every edge of them and
@@ -39,6 +41,10 @@ struct BijectivityOptions
   // (docs/decisions.md section 23: why not more rounds.)
   FlipOptions flips;
   int flipRounds = 2;
+  // Try the flips on a copy whenever the untangling's count of non-positive tets stops
+  // falling, and end the untangling there when they clear every tet left
+  // (MapOptimizationOptions::stuckCheck).
+  bool flipsEndStalls = true;
   // Local refinement where tets stay non-positive after the flips: every edge of those
   // tets and of the tets within refineRings rings of them (sharing a vertex, ring by ring)
   // is split at its midpoint (refineTets: the piecewise linear map is unchanged and the
@@ -72,6 +78,9 @@ struct BijectivityReport
   double followSeconds = 0;   // step 2 (three solves)
   double optimizeSeconds = 0; // every round of step 3
   int flips = 0;              // flips applied (TetFlips.h)
+  // Flips tried on a copy where the untangling stalled (flipsEndStalls), and untanglings
+  // ended there because they cleared every tet left.
+  int flipChecks = 0, flipCheckStops = 0;
   double flipSeconds = 0;
   bool tetsChanged = false;   // the repaired map lives on other tets: mesh.tets changed
   // Local untangling (step 4b): regions optimized alone, kept, tried; their seconds.

@@ -1041,8 +1041,26 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
         fewest = std::min(fewest, nonPositive);
         lastGain = report.iterations;
       }
-      else if (untangleOnly && report.iterations - lastGain >= options.stallIterations)
-        return Status::success();
+      else
+      {
+        // The caller's check of the tets left (options.stuckCheck), at every step without
+        // progress: it costs little against a step (flips on armadillo: 0.06 s), and as the
+        // stuck tets' det follows eps down the flips come within reach (armadillo: none
+        // clear them at det -0.03, they do at -6e-4).
+        if (untangleOnly && options.held.empty() && accepted && nonPositive > 0 && options.stuckCheck)
+        {
+          ++report.stuckChecks;
+          if (options.stuckCheck(x))
+          {
+            report.endedByStuckCheck = true;
+            if (std::getenv("HT_OPTIMIZE_TRACE"))
+              std::fprintf(stderr, "stuck check: %d non-positive, the caller takes over\n", nonPositive);
+            return Status::success();
+          }
+        }
+        if (untangleOnly && report.iterations - lastGain >= options.stallIterations)
+          return Status::success();
+      }
       if (!accepted)
       {
         if (eps > 0)

@@ -43,7 +43,8 @@
 // full step (up to 0.3) and falls back after a shortened one. The boundary slides. It
 // ends when no tet is non-positive, or after stallIterations steps without progress:
 // fewer non-positive tets than ever, a relative energy decrease of progressDecrease in a
-// step, or a full step that changed a count of more than twice the fewest.
+// step, or a full step that changed a count of more than twice the fewest; or at a step
+// without progress when options.stuckCheck says so (the caller's flips clear what is left).
 // (2) From a map with every tet positive: eps = 0 (the barrier energy), no step may make a
 // tet non-positive, until the energy's relative decrease stays below tolerance for two
 // steps; tets pressed nearly flat (pressedDeterminant) are lifted in their region first.
@@ -60,6 +61,7 @@
 #include "Mesh.h"
 #include "Status.h"
 
+#include <functional>
 #include <vector>
 
 namespace ht
@@ -94,6 +96,10 @@ struct MapOptimizationOptions
   // steps do not count against the whole map's maxIterations. 0: off.
   double pressedDeterminant = 1e-3;
   int pressedRings = 3;
+  // Optional, for the whole map's untangling: called with the map after each step that
+  // made no progress (below) while tets are non-positive; true ends the untangling there
+  // (report.endedByStuckCheck), e.g. when the caller's flips clear what is left.
+  std::function<bool(const Points&)> stuckCheck;
   // Where tets stay inverted after phase (2): optimize the rest at the last eps (phase 3
   // with them allowed). Off, the map is returned as (2) left it: the caller flips first.
   bool polishTangled = true;
@@ -133,6 +139,8 @@ struct MapOptimizationReport
   // the region, its Newton steps (in iterations too) and seconds; 0 when not needed.
   int pressedTets = 0, pressedRegionTets = 0, pressedIterations = 0;
   double pressedSeconds = 0;
+  int stuckChecks = 0;          // calls of options.stuckCheck
+  bool endedByStuckCheck = false;
   double assemblySeconds = 0, factorSeconds = 0, lineSearchSeconds = 0, seconds = 0; // factorSeconds: factorizations and CG
 };
 

@@ -140,6 +140,27 @@ TEST(Bijectivity, FlipsAndOptimizationCannotClearAForcedFold)
             << " inverted, " << report.flatAfter << " flat\n";
 }
 
+// The flips tried on a copy where the untangling stalls (flipsEndStalls): they cannot
+// clear a forced fold, so the untangling goes on to its own stall and the repair is the
+// same as without the tries.
+TEST(Bijectivity, FlipChecksThatCannotClearAFoldChangeNothing)
+{
+  BumpedCube tried, plain;
+  ht::BijectivityOptions options;
+  options.refineRounds = 0;
+  ht::BijectivityReport triedReport, plainReport;
+  ASSERT_TRUE(ht::repairBijectivity(tried.mesh, tried.masks, tried.scales, tried.parameter, triedReport, options).ok);
+  options.flipsEndStalls = false;
+  ASSERT_TRUE(ht::repairBijectivity(plain.mesh, plain.masks, plain.scales, plain.parameter, plainReport, options).ok);
+  EXPECT_GE(triedReport.flipChecks, 1);
+  EXPECT_EQ(triedReport.flipCheckStops, 0);
+  EXPECT_EQ(plainReport.flipChecks, 0);
+  EXPECT_EQ(triedReport.optimization.iterations, plainReport.optimization.iterations);
+  EXPECT_EQ(triedReport.invertedAfter, plainReport.invertedAfter);
+  EXPECT_EQ(triedReport.flips, plainReport.flips);
+  EXPECT_TRUE(tried.parameter == plain.parameter);
+}
+
 TEST(Bijectivity, LocalRefinementClearsAForcedFold)
 {
   BumpedCube c;

@@ -10,6 +10,7 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <limits>
 #include <random>
 
@@ -299,6 +300,58 @@ TEST(MapOptimization, APressedTetIsLiftedInItsRegionFirst)
   EXPECT_GT(lifted.minJacobianAfter, 0.1);
   EXPECT_EQ(ht::measureMapQuality(c.mesh, x).inverted, 0);
   EXPECT_EQ(offFace(c.masks, c.scales, x), 0);
+}
+
+// The caller's check where the untangling stalls (MapOptimizationOptions::stuckCheck, the
+// Bijectivity repair's flips tried on a copy): the bumped cube's fold has no positions,
+// so the untangling makes no progress and ends after stallIterations such steps. A check
+// that says no changes nothing but is asked at those steps; one that says yes ends the
+// untangling at the first of them.
+TEST(MapOptimization, AStuckCheckEndsTheUntanglingWhereItStalls)
+{
+  const ht::testing::BumpedCube bumped;
+  ht::Triangles triangles;
+  std::vector<int> patches;
+  boundaryLabels(bumped.mesh, bumped.masks, triangles, patches);
+  ht::MapOptimizationOptions options;
+  options.polishTangled = false; // the run ends with the untangling
+  const auto optimize = [&](ht::Points& x, ht::MapOptimizationReport& report, const ht::MapOptimizationOptions& o) {
+    x = bumped.parameter;
+    const ht::Status ok = ht::optimizeMap(bumped.mesh, bumped.masks, bumped.scales, triangles, patches, x, report, o);
+    ASSERT_TRUE(ok.ok) << ok.message;
+  };
+  ht::Points plain, declined, stopped;
+  ht::MapOptimizationReport plainReport, declinedReport, stoppedReport;
+  optimize(plain, plainReport, options);
+  ASSERT_GE(plainReport.nonPositiveAfter, 1);
+  EXPECT_EQ(plainReport.stuckChecks, 0);
+  int asked = 0;
+  options.stuckCheck = [&](const ht::Points& y) {
+    ++asked;
+    EXPECT_EQ(y.rows(), bumped.mesh.points.rows());
+    EXPECT_EQ(offFace(bumped.masks, bumped.scales, y), 0);
+    return false;
+  };
+  optimize(declined, declinedReport, options);
+  EXPECT_GE(asked, 1);
+  EXPECT_EQ(declinedReport.stuckChecks, asked);
+  EXPECT_FALSE(declinedReport.endedByStuckCheck);
+  EXPECT_EQ(declinedReport.iterations, plainReport.iterations);
+  EXPECT_TRUE(declined == plain);
+  int askedFirst = 0;
+  options.stuckCheck = [&](const ht::Points&) {
+    ++askedFirst;
+    return true;
+  };
+  optimize(stopped, stoppedReport, options);
+  EXPECT_EQ(askedFirst, 1);
+  EXPECT_TRUE(stoppedReport.endedByStuckCheck);
+  EXPECT_LT(stoppedReport.iterations, plainReport.iterations);
+  EXPECT_GE(stoppedReport.nonPositiveAfter, 1);
+  EXPECT_LE(stoppedReport.nonPositiveAfter, stoppedReport.nonPositiveBefore);
+  EXPECT_EQ(offFace(bumped.masks, bumped.scales, stopped), 0);
+  std::cout << "untangling: " << plainReport.iterations << " steps to its stall, " << asked
+            << " without progress; ended by the check after " << stoppedReport.iterations << "\n";
 }
 
 TEST(MapOptimization, StopsAtItsTimeLimitWithItsPromisesKept)
