@@ -980,51 +980,29 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       double alpha = 1, after = before;
       bool accepted = false;
       int rejected = 0;
-      // A trial position that keeps the boundary one to one and the phase's count of
-      // non-positive tets; its energy, or NaN when it does not.
-      const auto trial = [&](const Points& y) {
-        if (!boundaryPositive(y))
-          return std::numeric_limits<double>::quiet_NaN();
-        int nonPositive = 0;
-        const double e = optimizer.energy(y, eps, nullptr, &nonPositive);
-        if (allowedNonPositive >= 0 && nonPositive > allowedNonPositive)
-          return std::numeric_limits<double>::quiet_NaN();
-        return e;
-      };
-      Points best;
       for (int halving = 0; halving < options.maxLineSearchHalvings; ++halving, alpha *= 0.5)
       {
         Points y = moved(x, alpha);
-        const double e = trial(y);
-        if (std::isnan(e))
+        if (!boundaryPositive(y))
+        {
+          ++rejected;
+          continue;
+        }
+        int nonPositive = 0;
+        const double e = optimizer.energy(y, eps, nullptr, &nonPositive);
+        if (allowedNonPositive >= 0 && nonPositive > allowedNonPositive)
         {
           ++rejected;
           continue;
         }
         if (std::isfinite(e) && e <= before + 1e-4 * alpha * slope)
         {
-          best = std::move(y);
+          x = std::move(y);
           after = e;
           accepted = true;
           break;
         }
       }
-      // At eps = 0 a full Newton step of the barrier lifts a det near 0 by half of itself
-      // only (for 1/det the Newton step is det/2): longer steps along the same direction are
-      // tried while they lower the energy further, so that such a det climbs faster.
-      if (accepted && alpha == 1 && eps == 0)
-        for (int expansion = 0; expansion < options.maxLineSearchExpansions; ++expansion)
-        {
-          Points y = moved(x, 2 * alpha);
-          const double e = trial(y);
-          if (!(std::isfinite(e) && e < after))
-            break;
-          best = std::move(y);
-          after = e;
-          alpha *= 2;
-        }
-      if (accepted)
-        x = std::move(best);
       report.lineSearchSeconds += secondsSince(phaseStart);
       ++report.iterations;
       int nonPositive = 0;

@@ -25,9 +25,7 @@
 // coordinates into a pattern built once. The system is solved inexactly: conjugate
 // gradients preconditioned by the latest CHOLMOD factorization (Eigen's sparse LDLT
 // without CHOLMOD), and a new factorization only when they do not converge in a few
-// iterations. Backtracking line search with the Armijo condition (at eps = 0, after a full
-// step, steps of 2, 4, ... times it while the energy falls further: for the barrier's
-// 1/det a Newton step lifts a det near 0 by half of itself only); a step is feasible only
+// iterations. Backtracking line search with the Armijo condition; a step is feasible only
 // when every boundary triangle stays positively oriented in its face (the boundary stays
 // one to one onto the cuboid's surface, so that positive tets make the whole map one to
 // one) and, where the phase asks, every tet stays positive. While the boundary slides its
@@ -77,9 +75,6 @@ struct MapOptimizationOptions
   int maxIterations = 200;     // Newton steps in all
   double tolerance = 1e-5;     // relative energy decrease at eps = 0 that ends the run
   int maxLineSearchHalvings = 40;
-  // At eps = 0, after a full Newton step: steps of 2, 4, ... times it along the same
-  // direction while each lowers the energy further, at most this many doublings (0: off).
-  int maxLineSearchExpansions = 4;
   // Newton systems are solved to this relative residual by conjugate gradients
   // preconditioned with the last factorization, and factored anew when that takes more
   // than maxConjugateGradients iterations, when the residual's rate over the first

@@ -254,40 +254,30 @@ TEST(MapOptimization, HeldVerticesStayAndTheRegionBetweenIsUntangled)
 // with stuck tets leaves after the flips). The barrier lifts a det by about half of itself
 // a Newton step, so the whole map would take dozens of steps; the region around it is
 // optimized alone first (pressedDeterminant), and the whole map then takes a few.
-namespace
+TEST(MapOptimization, APressedTetIsLiftedInItsRegionFirst)
 {
-// A 10^3 cube map with one tet pressed to det J 1e-10 (every tet positive): the interior
-// vertex nearest the centre moved to just above the face of one of its tets opposite it
-// (the star of a vertex of this grid is convex).
-ht::Points pressedCubeMap(const Cube& c)
-{
+  Cube c(10); // the region of 3 rings is then a small part of the cube
   ht::Points x = c.identity();
+  // The interior vertex nearest the centre, moved to just above the face of one of its
+  // tets opposite it (the star of a vertex of this grid is convex).
   Eigen::Index v = -1;
   for (Eigen::Index i = 0; i < x.rows(); ++i)
     if (c.masks[size_t(i)] == 0 &&
       (v < 0 || (c.mesh.points.row(i) - Eigen::RowVector3d(0.5, 0.5, 0.5)).norm() <
           (c.mesh.points.row(v) - Eigen::RowVector3d(0.5, 0.5, 0.5)).norm()))
       v = i;
-  EXPECT_GE(v, 0);
+  ASSERT_GE(v, 0);
   Eigen::Index tet = -1;
   for (Eigen::Index t = 0; t < c.mesh.tets.rows() && tet < 0; ++t)
     for (int l = 0; l < 4; ++l)
       if (c.mesh.tets(t, l) == v)
         tet = t;
-  EXPECT_GE(tet, 0);
+  ASSERT_GE(tet, 0);
   Eigen::RowVector3d centroid = Eigen::RowVector3d::Zero();
   for (int l = 0; l < 4; ++l)
     if (c.mesh.tets(tet, l) != v)
       centroid += x.row(c.mesh.tets(tet, l)) / 3.0;
   x.row(v) = centroid + 1e-10 * (x.row(v) - centroid);
-  return x;
-}
-}
-
-TEST(MapOptimization, APressedTetIsLiftedInItsRegionFirst)
-{
-  Cube c(10); // the region of 3 rings is then a small part of the cube
-  ht::Points x = pressedCubeMap(c);
   const ht::MapQuality start = ht::measureMapQuality(c.mesh, x);
   ASSERT_EQ(start.inverted, 0);
   ht::MapOptimizationReport lifted, whole;
@@ -317,30 +307,6 @@ TEST(MapOptimization, APressedTetIsLiftedInItsRegionFirst)
 // so the untangling makes no progress and ends after stallIterations such steps. A check
 // that says no changes nothing but is asked at those steps; one that says yes ends the
 // untangling at the first of them.
-// The barrier phase's line search tries longer steps after a full Newton step
-// (maxLineSearchExpansions): for 1/det a Newton step lifts a det near 0 by half of itself,
-// twice and four times that step lift it faster. The same optimum in fewer steps.
-TEST(MapOptimization, LongerStepsLiftAPressedTetInFewerSteps)
-{
-  Cube c(10);
-  ht::MapOptimizationOptions wholeMap;
-  wholeMap.pressedDeterminant = 0; // the whole map climbs, no region first
-  ht::MapOptimizationOptions halvingOnly = wholeMap;
-  halvingOnly.maxLineSearchExpansions = 0;
-  ht::Points x = pressedCubeMap(c), y = x;
-  ht::MapOptimizationReport expanded, halved;
-  ASSERT_TRUE(ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, x, expanded, wholeMap).ok);
-  ASSERT_TRUE(ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, y, halved, halvingOnly).ok);
-  EXPECT_LT(expanded.iterations, halved.iterations * 3 / 4)
-    << expanded.iterations << " steps with longer steps, " << halved.iterations << " without";
-  EXPECT_NEAR(expanded.energyAfter, halved.energyAfter, 1e-4 * halved.energyAfter);
-  EXPECT_GT(expanded.minJacobianAfter, 0.1);
-  EXPECT_EQ(ht::measureMapQuality(c.mesh, x).inverted, 0);
-  EXPECT_EQ(offFace(c.masks, c.scales, x), 0);
-  std::cout << "pressed tet lifted in " << expanded.iterations << " steps with longer steps, " << halved.iterations
-            << " without\n";
-}
-
 TEST(MapOptimization, AStuckCheckEndsTheUntanglingWhereItStalls)
 {
   const ht::testing::BumpedCube bumped;
