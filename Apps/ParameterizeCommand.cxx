@@ -61,7 +61,7 @@ int parameterizeCommand(int argc, char** argv)
 {
   CommandLine args({ "input", "output", "target-vertices", "max-volume", "radius-edge", "min-dihedral", "frame", "patches",
                      "tetgen-time-limit", "frame-rotation", "locked-patches", "map", "optimize-time-limit",
-                     "short-edge-fraction" },
+                     "short-edge-fraction", "newton-solver" },
     { "no-preserve-surface", "largest-component", "repair-self-intersections",
       "no-self-intersection-check", "enforce-bijectivity", "no-bijectivity-repair", "no-flat-split",
       "ignore-memory-estimate" });
@@ -98,6 +98,10 @@ int parameterizeCommand(int argc, char** argv)
     return fail("--no-bijectivity-repair is --map harmonic; it cannot go with --map optimized");
   options.enforceBijectivity = mapKind == "optimized";
   options.splitFlatElements = !args.has("no-flat-split");
+  const std::string newtonSolver = args.text("newton-solver", "automatic");
+  if (newtonSolver != "automatic" && newtonSolver != "direct" && newtonSolver != "amg")
+    return fail("--newton-solver must be 'automatic', 'direct' or 'amg'");
+  options.newtonSolver = newtonSolver == "direct" ? 1 : newtonSolver == "amg" ? 2 : 0;
   options.ignoreMemoryEstimate = args.has("ignore-memory-estimate");
   if (options.targetVertices < 0 || options.targetVertices > 100000000)
     return fail("--target-vertices must be between 0 and 100000000");

@@ -141,6 +141,7 @@ bool parameterize(vtkPolyData* surface, vtkUnstructuredGrid* tets, const Paramet
     cuboid->SetEnforceBijectivity(options.enforceBijectivity);
     cuboid->SetIgnoreMemoryEstimate(options.ignoreMemoryEstimate);
     cuboid->SetOptimizationTimeLimit(options.optimizeTimeLimit);
+    cuboid->SetNewtonSolver(options.newtonSolver);
     if (!run(cuboid, "cuboid map", out.secondsCuboid))
       return false;
     out.volume = vtkUnstructuredGrid::SafeDownCast(cuboid->GetOutputDataObject(0));
@@ -251,6 +252,10 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
   json.value("repair_pressed_region_tets", (long long)fieldNumber(f, "RepairPressedRegionTets"));
   json.value("repair_pressed_iterations", (long long)fieldNumber(f, "RepairPressedIterations"));
   json.value("repair_flip_checks", (long long)fieldNumber(f, "RepairFlipChecks"));
+  json.value("repair_factorizations", (long long)fieldNumber(f, "RepairFactorizations"));
+  json.value("repair_conjugate_gradients", (long long)fieldNumber(f, "RepairConjugateGradients"));
+  json.value("repair_amg_setups", (long long)fieldNumber(f, "RepairAmgSetups"));
+  json.value("repair_amg_unconverged", (long long)fieldNumber(f, "RepairAmgUnconverged"));
   json.value("repair_flip_check_stops", (long long)fieldNumber(f, "RepairFlipCheckStops"));
   json.value("flat_tetrahedra", (long long)fieldNumber(f, "FlatTetrahedra"));
   json.value("flat_by_construction", (long long)fieldNumber(f, "FlatByConstruction"));

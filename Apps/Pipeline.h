@@ -25,6 +25,7 @@ struct ParameterizeOptions
   double shortEdgeFraction = 0.01;      // edges below it (of the mean) collapsed, 0: none
   double tetgenTimeLimit = 0;           // seconds, 0: none
   double optimizeTimeLimit = 0;         // seconds of the map optimization, 0: none
+  int newtonSolver = 0;                 // vtkHTCuboidMap::NewtonSolvers
   bool ignoreMemoryEstimate = false;    // mesh a size whose estimated peak exceeds the memory available
   bool enforceBijectivity = true;       // optimize the harmonic map (--map optimized, Bijectivity.h)
   bool splitFlatElements = true;        // split tets flat by construction before solving

@@ -31,6 +31,14 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Seconds the optimization may take (0: no limit). Past it the map is kept as far as it got; the field data "OptimizationTimedOut" says so and "Bijective" is measured on it.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="NewtonSolver" command="SetNewtonSolver" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="Direct (CHOLMOD)"/>
+          <Entry value="2" text="AMG (hypre)"/>
+        </EnumerationDomain>
+        <Documentation>How the optimization's Newton systems are solved: conjugate gradients preconditioned by a factorization (Direct) or by an AMG hierarchy (AMG: memory linear in the mesh, what meshes of 300k vertices and more need). Automatic: AMG where a factorization would cost more than 2e11 flops (about 125k vertices) when hypre is built in, else Direct.</Documentation>
+      </IntVectorProperty>
       <OutputPort name="Solid" index="0"/>
       <OutputPort name="Cuboid" index="1"/>
       <Hints><ShowInMenu category="Harmonic Transfer"/></Hints>

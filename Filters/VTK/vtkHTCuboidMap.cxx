@@ -157,6 +157,10 @@ int vtkHTCuboidMap::RequestData(
     ht::BijectivityOptions options;
     options.checkMemory = !this->IgnoreMemoryEstimate;
     options.optimization.timeLimitSeconds = this->OptimizationTimeLimit;
+    options.optimization.newtonSolver = this->NewtonSolver == DirectSolver
+      ? ht::MapOptimizationOptions::NewtonSolver::Direct
+      : this->NewtonSolver == AmgSolver ? ht::MapOptimizationOptions::NewtonSolver::Amg
+                                        : ht::MapOptimizationOptions::NewtonSolver::Automatic;
     ok = ht::repairBijectivity(mesh, masks, map.scales, map.parameter, repair, options,
       vtkHTCoreAdapter::progressOf(this, 0.3, 0.9));
     if (!ok)
@@ -335,6 +339,12 @@ int vtkHTCuboidMap::RequestData(
   vtkHTCoreAdapter::setField(fields, "RepairPressedIterations", double(repair.optimization.pressedIterations));
   vtkHTCoreAdapter::setField(fields, "RepairPressedSeconds", repair.optimization.pressedSeconds);
   vtkHTCoreAdapter::setField(fields, "RepairFlipChecks", double(repair.flipChecks));
+  // The solid's Newton systems (NewtonSolver): factorizations, CG iterations, AMG
+  // hierarchies and the steps a fresh hierarchy did not solve to the tolerance.
+  vtkHTCoreAdapter::setField(fields, "RepairFactorizations", double(repair.optimization.factorizations));
+  vtkHTCoreAdapter::setField(fields, "RepairConjugateGradients", double(repair.optimization.conjugateGradients));
+  vtkHTCoreAdapter::setField(fields, "RepairAmgSetups", double(repair.optimization.amgSetups));
+  vtkHTCoreAdapter::setField(fields, "RepairAmgUnconverged", double(repair.optimization.amgUnconverged));
   vtkHTCoreAdapter::setField(fields, "RepairFlipCheckStops", double(repair.flipCheckStops));
   vtkHTCoreAdapter::setField(fields, "BordersRepaired", double(repair.boundary.bordersRepaired));
   vtkHTCoreAdapter::setField(fields, "Bijective", double(bijective));
@@ -368,4 +378,5 @@ void vtkHTCuboidMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EnforceBijectivity: " << this->EnforceBijectivity << "\n";
   os << indent << "IgnoreMemoryEstimate: " << this->IgnoreMemoryEstimate << "\n";
   os << indent << "OptimizationTimeLimit: " << this->OptimizationTimeLimit << "\n";
+  os << indent << "NewtonSolver: " << this->NewtonSolver << "\n";
 }

@@ -78,6 +78,22 @@ public:
   vtkGetMacro(OptimizationTimeLimit, double);
   ///@}
 
+  /// How the optimization's Newton systems are solved: conjugate gradients preconditioned
+  /// by a factorization (Direct, CHOLMOD) or by an AMG hierarchy of the unknowns'
+  /// coordinates (Amg, hypre; memory linear in the mesh, what sizes of 300k vertices and
+  /// more need). Automatic (the default): Amg where a factorization would cost more than
+  /// 2e11 flops (about 125k vertices) when hypre is built in, else Direct.
+  enum NewtonSolvers
+  {
+    AutomaticSolver = 0,
+    DirectSolver = 1,
+    AmgSolver = 2
+  };
+  ///@{
+  vtkSetClampMacro(NewtonSolver, int, AutomaticSolver, AmgSolver);
+  vtkGetMacro(NewtonSolver, int);
+  ///@}
+
 protected:
   vtkHTCuboidMap();
   ~vtkHTCuboidMap() override = default;
@@ -87,6 +103,7 @@ protected:
   bool EnforceBijectivity = true;
   bool IgnoreMemoryEstimate = false;
   double OptimizationTimeLimit = 0.0;
+  int NewtonSolver = AutomaticSolver;
 
 private:
   vtkHTCuboidMap(const vtkHTCuboidMap&) = delete;

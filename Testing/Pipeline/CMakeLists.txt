@@ -66,6 +66,10 @@ add_test(NAME cli.optimize_time_limit
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_optimize_time_limit.sh" $<TARGET_FILE:harmonic-transfer>
     "${CMAKE_SOURCE_DIR}/Data/blob.vtp")
 set_tests_properties(cli.optimize_time_limit PROPERTIES LABELS cli)
+add_test(NAME cli.newton_solver
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_newton_solver.sh" $<TARGET_FILE:harmonic-transfer>
+    "${CMAKE_SOURCE_DIR}/Data/blob.vtp")
+set_tests_properties(cli.newton_solver PROPERTIES LABELS cli)
 add_test(NAME cli.short_edges
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../CLI/test_short_edges.sh" $<TARGET_FILE:harmonic-transfer>)
 set_tests_properties(cli.short_edges PROPERTIES LABELS cli)

@@ -25,6 +25,24 @@ constexpr double kBytesPerVertex = 2700;
 // Cholesky factor fills in like a 3D mesh's, faster than the vertex count.
 constexpr double kOptimizedExponent = 1.39;
 constexpr double kOptimizedFactor = 561.0;
+// The optimized map with the AMG hierarchy: the fixed part plus a part per vertex through
+// armadillo's peak at 298,842 vertices (3,075 MB, GNU time's maximum resident set size);
+// at 95,203 vertices it predicts 1,034 MB for the 883-892 measured, on the safe side
+// (section 25, "Session 12"). About 1.7 kB per tet: the Hessian's pattern and its scatter
+// map, hypre's copy of the matrix and its hierarchy.
+constexpr double kAmgBytesPerVertex = 10030;
+
+MapKind solverOf(double vertices, MapKind map)
+{
+  if (map != MapKind::Optimized)
+    return map;
+#ifdef HT_HAVE_HYPRE
+  return vertices >= kAmgVertices ? MapKind::OptimizedAmg : MapKind::OptimizedDirect;
+#else
+  (void)vertices;
+  return MapKind::OptimizedDirect;
+#endif
+}
 
 std::string gigabytes(double bytes)
 {
@@ -37,9 +55,15 @@ std::string gigabytes(double bytes)
 double estimatedPeakBytes(double vertices, MapKind map)
 {
   vertices = std::max(0.0, vertices);
-  if (map == MapKind::Optimized)
-    return kFixedBytes + kOptimizedFactor * std::pow(vertices, kOptimizedExponent);
-  return kFixedBytes + kBytesPerVertex * vertices;
+  switch (solverOf(vertices, map))
+  {
+    case MapKind::OptimizedDirect:
+      return kFixedBytes + kOptimizedFactor * std::pow(vertices, kOptimizedExponent);
+    case MapKind::OptimizedAmg:
+      return kFixedBytes + kAmgBytesPerVertex * vertices;
+    default:
+      return kFixedBytes + kBytesPerVertex * vertices;
+  }
 }
 
 double availableMemoryBytes()
@@ -88,7 +112,7 @@ Status checkMemoryFits(double vertices, MapKind map)
   text.precision(3);
   text << "not enough memory: a mesh of about " << (long long)vertices << " vertices needs about "
        << gigabytes(needed);
-  if (map == MapKind::Optimized)
+  if (map != MapKind::Harmonic)
     text << " with the optimized map (measured; the harmonic map, --map harmonic or Enforce "
             "Bijectivity off, about "
          << gigabytes(estimatedPeakBytes(vertices, MapKind::Harmonic)) << ")";

@@ -7,13 +7,23 @@
 
 namespace ht
 {
-// The map a parameterization ends with: the harmonic map, or the optimized one (its
-// Newton systems' factorization grows faster than the mesh).
+// The map a parameterization ends with: the harmonic map, or the optimized one. Its
+// Newton systems' factorization grows faster than the mesh (OptimizedDirect, the direct
+// solver); an AMG hierarchy grows with it (OptimizedAmg). Optimized: the solver the
+// optimizer picks by itself (MapOptimizationOptions::NewtonSolver::Automatic): AMG from
+// kAmgVertices vertices on when built with hypre, else the direct one.
 enum class MapKind
 {
   Harmonic,
-  Optimized
+  Optimized,
+  OptimizedDirect,
+  OptimizedAmg
 };
+
+// About the vertex count from which the automatic solver is AMG: where the factorization's
+// flops pass its threshold of 2e11. On armadillo they grow as the vertex count to the
+// power 4.2 (6.1e10 at 95,203 vertices, 7.3e12 at 298,842), which puts it at 125k.
+constexpr double kAmgVertices = 125000;
 
 // Peak resident bytes of a parameterization (TetGen, partition, harmonic forms, cuboid map
 // in one process) of a mesh of `vertices` vertices, measured (docs/decisions.md, section

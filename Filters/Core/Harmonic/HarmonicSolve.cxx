@@ -16,6 +16,8 @@
 #ifdef HT_HAVE_HYPRE
 #define OMPI_SKIP_MPICXX 1 // MPI's C interface only: no MPI C++ library to link
 #define MPICH_SKIP_MPICXX 1
+#include "HypreRuntime.h"
+
 #include <HYPRE.h>
 #include <HYPRE_IJ_mv.h>
 #include <HYPRE_krylov.h>
@@ -163,76 +165,6 @@ Status solveConjugateGradients(const FreeSystem& system, const SolveOptions& opt
 }
 
 #ifdef HT_HAVE_HYPRE
-// One process-wide hypre runtime. MPI is started (single process, MPI_COMM_SELF is used
-// for every solve) unless the host application already did; it is finalized at unload
-// only when started here.
-class HypreRuntime
-{
-public:
-  static HypreRuntime& instance()
-  {
-    static HypreRuntime runtime;
-    return runtime;
-  }
-  const std::string& error() const { return this->Error; }
-  std::mutex& mutex() { return this->Mutex; }
-
-  ~HypreRuntime()
-  {
-    if (!this->Error.empty())
-      return;
-    HYPRE_Finalize();
-    int finalized = 0;
-    MPI_Finalized(&finalized);
-    if (this->StartedMpi && !finalized)
-      MPI_Finalize();
-  }
-
-private:
-  HypreRuntime()
-  {
-    int initialized = 0, finalized = 0;
-    MPI_Initialized(&initialized);
-    MPI_Finalized(&finalized);
-    if (finalized)
-    {
-      this->Error = "MPI was already finalized; hypre cannot run";
-      return;
-    }
-    if (!initialized)
-    {
-      preferLightweightSingleton();
-      int provided = 0;
-      if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided) != MPI_SUCCESS)
-      {
-        this->Error = "MPI_Init_thread failed; hypre cannot run";
-        return;
-      }
-      this->StartedMpi = true;
-    }
-    HYPRE_Init();
-  }
-
-  // A process started without a launcher becomes an Open MPI singleton. By default it
-  // probes every transport (UCX, shared memory, TCP) and starts a daemon, 0.5-0.9 s
-  // measured here; a one-process world needs none of it (0.15 s). Only defaults are set:
-  // the user's environment wins, and launched jobs are left alone.
-  static void preferLightweightSingleton()
-  {
-#ifdef OPEN_MPI
-    if (std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("PMI_RANK"))
-      return;
-    setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
-    setenv("OMPI_MCA_pml", "ob1", 0);
-    setenv("OMPI_MCA_btl", "self", 0);
-#endif
-  }
-
-  std::string Error;
-  bool StartedMpi = false;
-  std::mutex Mutex;
-};
-
 // Destroys hypre objects on every return path.
 struct HypreObjects
 {

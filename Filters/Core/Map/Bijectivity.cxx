@@ -1,4 +1,5 @@
 #include "Bijectivity.h"
+#include "SystemsAmg.h"
 
 #include "BoundarySurface.h"
 #include "CotangentStiffness.h"
@@ -59,8 +60,16 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
   report = {};
   report.inputVertices = int(mesh.points.rows());
   if (options.checkMemory)
-    if (Status fits = checkMemoryFits(double(mesh.points.rows()), MapKind::Optimized); !fits)
+  {
+    // The estimate of the solver the optimization will use (MapOptimizationOptions).
+    using Solver = MapOptimizationOptions::NewtonSolver;
+    const Solver solver = options.optimization.newtonSolver;
+    const MapKind kind = solver == Solver::Direct ? MapKind::OptimizedDirect
+      : solver == Solver::Amg                     ? (SystemsAmg::available() ? MapKind::OptimizedAmg : MapKind::OptimizedDirect)
+                                                  : MapKind::Optimized;
+    if (Status fits = checkMemoryFits(double(mesh.points.rows()), kind); !fits)
       return fits;
+  }
   // Seconds since t, for the report's per-step timings.
   const auto since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -202,6 +211,8 @@ Status repairBijectivity(TetMesh& mesh, std::vector<unsigned char>& masks,
       report.optimization.iterations += more.iterations;
       report.optimization.factorizations += more.factorizations;
       report.optimization.conjugateGradients += more.conjugateGradients;
+      report.optimization.amgSetups += more.amgSetups;
+      report.optimization.amgUnconverged += more.amgUnconverged;
       report.optimization.pressedTets += more.pressedTets;
       report.optimization.pressedRegionTets += more.pressedRegionTets;
       report.optimization.pressedIterations += more.pressedIterations;

@@ -1,4 +1,5 @@
 #include "MapOptimization.h"
+#include "SystemsAmg.h"
 
 #include "BlasThreads.h"
 #include "FlatElements.h"
@@ -861,6 +862,22 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       return y;
     };
     int quietSteps = 0, lastConjugateGradients = 0;
+    // The preconditioner (options.newtonSolver): an AMG hierarchy of the unknowns'
+    // coordinates, or the factorization below.
+    SystemsAmg amg;
+    bool useAmg = options.newtonSolver == MapOptimizationOptions::NewtonSolver::Amg && SystemsAmg::available();
+    // Automatic: decided at the first system, by the factorization's predicted cost.
+    bool chooseSolver = options.newtonSolver == MapOptimizationOptions::NewtonSolver::Automatic &&
+      optimizer.freeCount() >= options.amgMinUnknowns && SystemsAmg::available();
+    std::vector<int> dofFunction;
+    int amgFreshIterations = 0;
+    if (useAmg || chooseSolver)
+    {
+      dofFunction.assign(size_t(optimizer.freeCount()), 0);
+      for (size_t q = 0; q < dof.size(); ++q)
+        if (dof[q] >= 0)
+          dofFunction[size_t(dof[q])] = int(q % 3);
+    }
     double leastSigma = options.minimumSigma;
     int fewest = std::numeric_limits<int>::max(), lastGain = report.iterations, previousNonPositive = -1;
     for (int iteration = 0; report.iterations < options.maxIterations; ++iteration)
@@ -871,7 +888,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
             "map optimization"))
         return Status::failure("cancelled");
       const double before = optimizer.energy(x, eps);
-      const int cgBefore = report.conjugateGradients, factorBefore = report.factorizations;
+      const int cgBefore = report.conjugateGradients, factorBefore = report.factorizations + report.amgSetups;
       auto phaseStart = std::chrono::steady_clock::now();
       optimizer.assemble(x, eps, gradient);
       const double stepAssemblySeconds = secondsSince(phaseStart);
@@ -882,29 +899,30 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       // Inexact Newton: conjugate gradients on this step's system, preconditioned by the
       // factorization of an earlier one; a new factorization only when they do not
       // converge in a few iterations (a triangular solve costs far less than a
-      // factorization of a 3D mesh).
-      bool solved = false;
-      // A factor whose last use took half the limit or more is gone stale: the step after
-      // such a one failed at the limit as a rule (armadillo: 12-14 iterations, then 20).
-      if (factoredOnce && lastConjugateGradients < std::max(1, options.maxConjugateGradients / 2))
-      {
-        const double shift = regularization * meanDiagonal;
-        const auto apply = [&](const Eigen::VectorXd& v) {
-          Eigen::VectorXd y = H.selfadjointView<Eigen::Lower>() * v;
-          y += shift * v;
-          return y;
-        };
-        // The triangular solves are memory-bound: one BLAS thread is as fast on idle
-        // cores and does not spin on busy ones.
-        const ScopedBlasThreads singleThreaded(1);
+      // factorization of a 3D mesh). The same with an AMG hierarchy in place of the factor.
+      const double shift = regularization * meanDiagonal;
+      // d: the iterate from zero, returned whether or not it reached the tolerance (every
+      // iterate of CG is a descent direction). rateRule: give up after a quarter of the
+      // limit when the residual's rate so far would not reach the tolerance within it.
+      // preconditionedNorm: converged when r^T M r falls by newtonTolerance^2 (M the
+      // preconditioner), else when |r| falls by newtonTolerance. The first is the AMG
+      // hierarchy's rule: with it, |r| can be small while the smooth part of the error,
+      // the part the untangling needs, is not (TestMapOptimization's random folds: 200
+      // steps and 7 tets left against 40 steps and none).
+      const auto conjugateGradients = [&](const auto& precondition, int limit, bool rateRule, bool preconditionedNorm,
+                                        Eigen::VectorXd& d) {
         const Eigen::VectorXd b = -gradient;
-        Eigen::VectorXd d = Eigen::VectorXd::Zero(b.size()), r = b;
-        Eigen::VectorXd z = solver.solve(r), p = z;
+        d = Eigen::VectorXd::Zero(b.size());
+        Eigen::VectorXd r = b, z, q;
+        precondition(r, z);
+        Eigen::VectorXd p = z;
         double rz = r.dot(z);
         const double target = options.newtonTolerance * b.norm();
-        for (int k = 0; k < options.maxConjugateGradients && rz > 0; ++k)
+        const double rzFirst = rz, rzTarget = options.newtonTolerance * options.newtonTolerance * rz;
+        for (int k = 0; k < limit && rz > 0; ++k)
         {
-          const Eigen::VectorXd q = apply(p);
+          q = H.selfadjointView<Eigen::Lower>() * p;
+          q += shift * p;
           const double curvature = p.dot(q);
           if (!(curvature > 0))
             break;
@@ -912,27 +930,96 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
           d += a * p;
           r -= a * q;
           ++report.conjugateGradients;
-          if (r.norm() <= target)
+          if (!preconditionedNorm && r.norm() <= target)
           {
-            solved = true;
             lastConjugateGradients = k + 1;
-            break;
+            return true;
           }
-          // A factor gone stale shows in the rate: where the residual's reduction so far
-          // would not reach the tolerance within the limit, factor anew now rather than
-          // after the limit's iterations.
-          if (k + 1 == std::max(2, options.maxConjugateGradients / 4))
+          // A preconditioner gone stale shows in the rate: where the residual's reduction
+          // so far would not reach the tolerance within the limit, renew it now rather
+          // than after the limit's iterations.
+          if (rateRule && k + 1 == std::max(2, limit / 4))
           {
-            const double reduction = r.norm() / b.norm();
-            if (!(reduction < 1) ||
-              (k + 1) * std::log(options.newtonTolerance) / std::log(reduction) > options.maxConjugateGradients)
+            const double reduction = preconditionedNorm ? std::sqrt(rz / rzFirst) : r.norm() / b.norm();
+            if (!(reduction < 1) || (k + 1) * std::log(options.newtonTolerance) / std::log(reduction) > limit)
               break;
           }
-          z = solver.solve(r);
+          precondition(r, z);
           const double rzNext = r.dot(z);
+          if (preconditionedNorm && rzNext <= rzTarget)
+          {
+            lastConjugateGradients = k + 1;
+            return true;
+          }
           p = z + (rzNext / rz) * p;
           rz = rzNext;
         }
+        lastConjugateGradients = limit;
+        return false;
+      };
+      if (chooseSolver)
+      {
+        chooseSolver = false;
+#ifdef HT_HAVE_CHOLMOD
+        // The symbolic factorization predicts the factor's flops (it is needed for a
+        // factorization anyway): AMG where one would cost more than amgMinFactorFlops.
+        Eigen::SparseMatrix<double> A = H;
+        for (Eigen::Index c = 0; c < A.cols(); ++c)
+          A.coeffRef(c, c) += shift;
+        solver.analyzePattern(A);
+        analyzed = true;
+        useAmg = solver.cholmod().fl > options.amgMinFactorFlops;
+        if (std::getenv("HT_OPTIMIZE_TRACE"))
+          std::fprintf(stderr, "analysis: n %d nnz(A) %lld lnz %.3g flops %.3g ordering %d: %s\n", int(A.rows()),
+            (long long)A.nonZeros(), solver.cholmod().lnz, solver.cholmod().fl, solver.cholmod().selected,
+            useAmg ? "AMG" : "the factorization");
+#else
+        useAmg = true;
+#endif
+      }
+      bool solved = false;
+      if (useAmg)
+      {
+        const auto cycle = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { amg.apply(r, z); };
+        Eigen::VectorXd d;
+        // A hierarchy of an earlier system is used while it takes at most twice the
+        // iterations it took on its own system (and at least the factor's limit), with the
+        // rate rule; a fresh one gets up to maxAmgIterations.
+        if (amg.ready() && amg.rows() == H.rows())
+          solved = conjugateGradients(
+            cycle, std::max(options.maxConjugateGradients, 2 * amgFreshIterations), true, true, d);
+        if (!solved)
+        {
+          if (Status set = amg.setup(H, shift, dofFunction); !set)
+          {
+            if (std::getenv("HT_OPTIMIZE_TRACE"))
+              std::fprintf(stderr, "%s: the factorization from here on\n", set.message.c_str());
+            useAmg = false;
+          }
+          else
+          {
+            ++report.amgSetups;
+            solved = conjugateGradients(cycle, options.maxAmgIterations, false, true, d);
+            // Not even a fresh hierarchy solves it (a heavily tangled map: seen on a cube
+            // with random folds, never on a harmonic map's): this step is factored.
+            if (!solved)
+              ++report.amgUnconverged;
+            amgFreshIterations = lastConjugateGradients;
+          }
+        }
+        if (solved)
+          step = std::move(d);
+      }
+      // A factor whose last use took half the limit or more is gone stale: the step after
+      // such a one failed at the limit as a rule (armadillo: 12-14 iterations, then 20).
+      else if (factoredOnce && lastConjugateGradients < std::max(1, options.maxConjugateGradients / 2))
+      {
+        // The triangular solves are memory-bound: one BLAS thread is as fast on idle
+        // cores and does not spin on busy ones.
+        const ScopedBlasThreads singleThreaded(1);
+        const auto backSolve = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { z = solver.solve(r); };
+        Eigen::VectorXd d;
+        solved = conjugateGradients(backSolve, options.maxConjugateGradients, true, false, d);
         if (solved)
           step = std::move(d);
       }
@@ -1010,7 +1097,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
       if (std::getenv("HT_OPTIMIZE_TRACE"))
         std::fprintf(stderr, "it %d free %d eps %.3g E %.6g -> %.6g alpha %.3g (rejected %d) nonpos %d minDet %.3g cg %d factor %d s %.3f %.3f %.3f\n",
           report.iterations, optimizer.freeCount(), eps, before, after, alpha, rejected, nonPositive, minDet,
-          report.conjugateGradients - cgBefore, report.factorizations - factorBefore, stepAssemblySeconds, cgSeconds,
+          report.conjugateGradients - cgBefore, report.factorizations + report.amgSetups - factorBefore, stepAssemblySeconds, cgSeconds,
           stepSolveSeconds - cgSeconds);
       if (report.iterationsToUntangle < 0 && nonPositive == 0 && minDet > 0)
         report.iterationsToUntangle = report.iterations;
@@ -1202,9 +1289,9 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
   }
   report.seconds = secondsSince(start);
   if (std::getenv("HT_OPTIMIZE_TRACE"))
-    std::fprintf(stderr, "optimization: %.2f s: assembly %.2f solve %.2f line search %.2f, %d factorizations, %d CG iterations\n",
+    std::fprintf(stderr, "optimization: %.2f s: assembly %.2f solve %.2f line search %.2f, %d factorizations, %d AMG setups (%d unconverged), %d CG iterations\n",
       report.seconds, report.assemblySeconds, report.factorSeconds, report.lineSearchSeconds, report.factorizations,
-      report.conjugateGradients);
+      report.amgSetups, report.amgUnconverged, report.conjugateGradients);
   reportProgress(progress, 1.0, "map optimization: done");
   return Status::success();
 }

@@ -82,6 +82,27 @@ struct MapOptimizationOptions
   // step that needed half of them (docs/decisions.md, section 25, "Session 9").
   double newtonTolerance = 1e-2;
   int maxConjugateGradients = 20;
+  // The preconditioner of those conjugate gradients. Direct: the last factorization
+  // (CHOLMOD's supernodal Cholesky; its fill grows with the interior, 9.4 GB at 300k
+  // vertices). Amg: a BoomerAMG hierarchy of the unknowns' coordinates (SystemsAmg.h),
+  // memory linear in the mesh; an earlier system's hierarchy serves while CG needs at
+  // most twice the iterations it needed on its own system (and the rate rule), else one
+  // is set up anew and given up to maxAmgIterations; a system that not even a fresh one
+  // solves is factored (report.amgUnconverged). Automatic: Amg when hypre is built in,
+  // the system has at least amgMinUnknowns free coordinates and its factorization would
+  // cost more than amgMinFactorFlops (CHOLMOD's symbolic analysis of the first system;
+  // armadillo: 6.1e10 at 95k vertices, 7.3e12 at 300k), else Direct (docs/decisions.md,
+  // section 25, "Session 12").
+  enum class NewtonSolver
+  {
+    Automatic,
+    Direct,
+    Amg
+  };
+  NewtonSolver newtonSolver = NewtonSolver::Automatic;
+  int amgMinUnknowns = 150000;
+  double amgMinFactorFlops = 2e11;
+  int maxAmgIterations = 200;
   // Weight of the boundary triangles' barrier in their faces (against the tets' total of
   // 1) while the boundary slides: it keeps Newton's steps off the faces' walls.
   double boundaryWeight = 0.1;
@@ -129,6 +150,8 @@ struct MapOptimizationReport
   int iterationsToUntangle = -1; // steps until no tet was inverted or flat (-1: never)
   int factorizations = 0;
   int conjugateGradients = 0; // iterations of the preconditioned CG, all steps
+  int amgSetups = 0;          // hierarchies set up (NewtonSolver::Amg)
+  int amgUnconverged = 0;     // steps whose system a fresh hierarchy did not solve in maxAmgIterations
   double energyBefore = 0, energyAfter = 0; // E_0 (at eps = 0; infinite when tangled)
   double minJacobianBefore = 0, minJacobianAfter = 0; // least det J over the energy's tets
   int nonPositiveBefore = 0, nonPositiveAfter = 0;    // tets with det J <= 0 (floating point)

@@ -83,15 +83,29 @@ TEST(MemoryEstimate, TheOptimizedMapNeedsMoreAndGrowsFaster)
 {
   using ht::MapKind;
   for (double n : { 1e3, 1e4, 1e5, 1e6 })
-    EXPECT_GT(ht::estimatedPeakBytes(n, MapKind::Optimized), ht::estimatedPeakBytes(n, MapKind::Harmonic)) << n;
+    for (MapKind kind : { MapKind::Optimized, MapKind::OptimizedDirect, MapKind::OptimizedAmg })
+      EXPECT_GT(ht::estimatedPeakBytes(n, kind), ht::estimatedPeakBytes(n, MapKind::Harmonic)) << n;
   // The factorization fills in faster than the mesh grows: the ratio rises with size.
-  const auto ratio = [](double n) {
-    return ht::estimatedPeakBytes(n, MapKind::Optimized) / ht::estimatedPeakBytes(n, MapKind::Harmonic);
+  const auto ratio = [](double n, MapKind kind) {
+    return ht::estimatedPeakBytes(n, kind) / ht::estimatedPeakBytes(n, MapKind::Harmonic);
   };
-  EXPECT_GT(ratio(2e5), ratio(5e4));
-  // The measured points it was fitted on (docs/decisions.md, section 26), within 10 %.
-  EXPECT_NEAR(ht::estimatedPeakBytes(12627, MapKind::Optimized) / 360e6, 1.0, 0.1);
-  EXPECT_NEAR(ht::estimatedPeakBytes(49189, MapKind::Optimized) / 1954e6, 1.0, 0.1);
+  EXPECT_GT(ratio(2e5, MapKind::OptimizedDirect), ratio(5e4, MapKind::OptimizedDirect));
+  // The AMG hierarchy grows with the mesh: the ratio tends to a constant.
+  EXPECT_NEAR(ratio(2e6, MapKind::OptimizedAmg) / ratio(1e6, MapKind::OptimizedAmg), 1.0, 0.05);
+  EXPECT_LT(ht::estimatedPeakBytes(3e5, MapKind::OptimizedAmg), ht::estimatedPeakBytes(3e5, MapKind::OptimizedDirect));
+  // The automatic choice is the direct estimate below the AMG threshold and one of the two above.
+  EXPECT_DOUBLE_EQ(ht::estimatedPeakBytes(1e5, MapKind::Optimized), ht::estimatedPeakBytes(1e5, MapKind::OptimizedDirect));
+  const double automatic = ht::estimatedPeakBytes(3e5, MapKind::Optimized);
+  EXPECT_TRUE(automatic == ht::estimatedPeakBytes(3e5, MapKind::OptimizedAmg) ||
+    automatic == ht::estimatedPeakBytes(3e5, MapKind::OptimizedDirect));
+  // The measured points it was fitted on (docs/decisions.md, sections 26 and 25), within 10 %.
+  EXPECT_NEAR(ht::estimatedPeakBytes(12627, MapKind::OptimizedDirect) / 360e6, 1.0, 0.1);
+  EXPECT_NEAR(ht::estimatedPeakBytes(49189, MapKind::OptimizedDirect) / 1954e6, 1.0, 0.1);
+  // The AMG line through armadillo's peak at 298,842 vertices; at 95,203 (883-892 MB
+  // measured) it errs on the safe side, by less than a fifth.
+  EXPECT_NEAR(ht::estimatedPeakBytes(298842, MapKind::OptimizedAmg) / 3075e6, 1.0, 0.02);
+  EXPECT_GT(ht::estimatedPeakBytes(95203, MapKind::OptimizedAmg), 892e6);
+  EXPECT_LT(ht::estimatedPeakBytes(95203, MapKind::OptimizedAmg), 1.2 * 883e6);
 }
 
 namespace

@@ -5,6 +5,7 @@
 #include "BoundarySurface.h"
 #include "MapOptimization.h"
 #include "MapQuality.h"
+#include "SystemsAmg.h"
 #include "TestMeshes.h"
 
 #include <Eigen/Eigenvalues>
@@ -13,6 +14,7 @@
 #include <iostream>
 #include <limits>
 #include <random>
+#include <string>
 
 namespace
 {
@@ -487,6 +489,176 @@ TEST(MapOptimization, UntwistsTheInteriorAboutAnAxis)
   ASSERT_TRUE(ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, x, report).ok);
   EXPECT_EQ(ht::measureMapQuality(c.mesh, x).inverted, 0);
   EXPECT_EQ(report.nonPositiveAfter, 0);
+}
+
+// The Newton systems preconditioned by an AMG hierarchy (NewtonSolver::Amg) instead of a
+// factorization: the folds, the twist and the squeezed layer above come out one to one
+// the same, with no factorization at all, to the same optimum.
+namespace
+{
+ht::Points tangledCube(const Cube& c, int construction)
+{
+  ht::Points x = c.identity();
+  if (construction == 0)
+  {
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> d(-0.35, 0.35);
+    for (Eigen::Index i = 0; i < x.rows(); ++i)
+      if (c.masks[size_t(i)] == 0)
+        for (int k = 0; k < 3; ++k)
+          x(i, k) += d(random) * c.scales[k];
+  }
+  else if (construction == 1)
+    x.col(0) = c.mesh.points.col(0).array().pow(8.0).matrix() * c.scales[0];
+  else
+    for (Eigen::Index i = 0; i < x.rows(); ++i)
+    {
+      if (c.masks[size_t(i)] != 0)
+        continue;
+      const Eigen::Vector2d p(x(i, 0) - 0.5 * c.scales[0], x(i, 1) - 0.5 * c.scales[1]);
+      const double angle = 2.6 * (1 - 2 * std::max(std::abs(p[0] / c.scales[0]), std::abs(p[1] / c.scales[1])));
+      x(i, 0) = 0.5 * c.scales[0] + std::cos(angle) * p[0] - std::sin(angle) * p[1];
+      x(i, 1) = 0.5 * c.scales[1] + std::sin(angle) * p[0] + std::cos(angle) * p[1];
+    }
+  return x;
+}
+}
+
+TEST(MapOptimization, TheAmgPreconditionerReachesTheFactorizationsOptimum)
+{
+  if (std::string why; !ht::SystemsAmg::available(&why))
+    GTEST_SKIP() << "hypre is not available: " << why;
+  const char* names[] = { "random folds", "squeezed layer", "twist" };
+  for (int construction = 0; construction < 3; ++construction)
+  {
+    SCOPED_TRACE(names[construction]);
+    Cube c;
+    const ht::Points start = tangledCube(c, construction);
+    ht::MapOptimizationReport direct, amg;
+    ht::Points xDirect = start, xAmg = start;
+    ht::MapOptimizationOptions options;
+    options.newtonSolver = ht::MapOptimizationOptions::NewtonSolver::Direct;
+    ASSERT_TRUE(ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, xDirect, direct, options).ok);
+    options.newtonSolver = ht::MapOptimizationOptions::NewtonSolver::Amg;
+    const ht::Status ok = ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, xAmg, amg, options);
+    ASSERT_TRUE(ok.ok) << ok.message;
+    EXPECT_GT(direct.factorizations, 0);
+    EXPECT_EQ(direct.amgSetups, 0);
+    EXPECT_GT(amg.amgSetups, 0);
+    // Only a system that not even a fresh hierarchy solves is factored.
+    EXPECT_EQ(amg.factorizations, amg.amgUnconverged);
+    if (construction > 0)
+      EXPECT_EQ(amg.amgUnconverged, 0);
+    // Fewer setups than steps: a hierarchy serves later systems too.
+    EXPECT_LT(amg.amgSetups, amg.iterations);
+    const ht::MapQuality q = ht::measureMapQuality(c.mesh, xAmg);
+    EXPECT_EQ(q.inverted, 0);
+    EXPECT_EQ(q.flatImage, 0);
+    EXPECT_EQ(amg.nonPositiveAfter, 0);
+    EXPECT_EQ(offFace(c.masks, c.scales, xAmg), 0);
+    EXPECT_NEAR(amg.energyAfter, direct.energyAfter, 1e-3 * direct.energyAfter);
+    EXPECT_LT((xAmg - xDirect).cwiseAbs().maxCoeff(), 1e-2);
+  }
+  // Automatic decides by the factorization's predicted flops: above the threshold the
+  // hierarchy, below it the factorization, each as when asked for by name.
+  Cube c;
+  const ht::Points start = tangledCube(c, 2);
+  ht::MapOptimizationOptions automatic;
+  automatic.amgMinUnknowns = 0;
+  for (const double threshold : { 0.0, 1e30 })
+  {
+    automatic.amgMinFactorFlops = threshold;
+    ht::Points x = start;
+    ht::MapOptimizationReport report;
+    ASSERT_TRUE(ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, x, report, automatic).ok);
+    EXPECT_EQ(ht::measureMapQuality(c.mesh, x).inverted, 0);
+    if (threshold == 0.0)
+    {
+      EXPECT_GT(report.amgSetups, 0);
+      EXPECT_EQ(report.factorizations, report.amgUnconverged);
+    }
+    else
+    {
+      EXPECT_EQ(report.amgSetups, 0);
+      EXPECT_GT(report.factorizations, 0);
+    }
+  }
+}
+
+// One V-cycle is a fixed symmetric positive definite preconditioner: CG with it solves a
+// coupled 3-coordinate system (a vector Laplacian plus a coupling between coordinates,
+// like the Newton systems) in far fewer iterations than unknowns, and also a later system
+// of the same pattern that it was not set up on.
+TEST(SystemsAmg, PreconditionsCoupledCoordinateSystems)
+{
+  if (std::string why; !ht::SystemsAmg::available(&why))
+    GTEST_SKIP() << "hypre is not available: " << why;
+  Cube c(12);
+  const Eigen::Index n = c.mesh.points.rows();
+  std::vector<Eigen::Triplet<double>> entries;
+  const auto add = [&](Eigen::Index i, Eigen::Index j, double v) {
+    if (i >= j)
+      entries.emplace_back(int(i), int(j), v);
+  };
+  for (Eigen::Index t = 0; t < c.mesh.tets.rows(); ++t)
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b)
+      {
+        const Eigen::Index i = c.mesh.tets(t, a), j = c.mesh.tets(t, b);
+        const double l = a == b ? 3.0 : -1.0;
+        for (int k = 0; k < 3; ++k)
+          for (int m = 0; m < 3; ++m)
+            add(3 * i + k, 3 * j + m, l * (k == m ? 1.0 : 0.3));
+      }
+  std::vector<int> function(size_t(3 * n));
+  for (Eigen::Index q = 0; q < 3 * n; ++q)
+    function[size_t(q)] = int(q % 3);
+  Eigen::SparseMatrix<double> lower(3 * n, 3 * n);
+  lower.setFromTriplets(entries.begin(), entries.end());
+  const double shift = 1e-3;
+  ht::SystemsAmg amg;
+  ASSERT_TRUE(amg.setup(lower, shift, function).ok);
+  ASSERT_TRUE(amg.ready());
+  const auto solve = [&](const Eigen::SparseMatrix<double>& L, int& iterations) {
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(3 * n, -1.0, 2.0);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * n), r = b, z;
+    amg.apply(r, z);
+    Eigen::VectorXd p = z;
+    double rz = r.dot(z);
+    for (iterations = 0; iterations < 3 * n && r.norm() > 1e-8 * b.norm(); ++iterations)
+    {
+      const Eigen::VectorXd q = L.selfadjointView<Eigen::Lower>() * p + shift * p;
+      const double a = rz / p.dot(q);
+      x += a * p;
+      r -= a * q;
+      amg.apply(r, z);
+      const double next = r.dot(z);
+      p = z + (next / rz) * p;
+      rz = next;
+    }
+    return (L.selfadjointView<Eigen::Lower>() * x + shift * x - b).norm() / b.norm();
+  };
+  int iterations = 0;
+  EXPECT_LT(solve(lower, iterations), 1e-8);
+  EXPECT_LT(iterations, 40) << "of " << 3 * n << " unknowns";
+  // A later system: the same pattern, its values changed by up to 30 %.
+  Eigen::SparseMatrix<double> later = lower;
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> d(0.85, 1.15);
+  for (int k = 0; k < later.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(later, k); it; ++it)
+      if (it.row() == it.col())
+        it.valueRef() *= 1.3;
+      else
+        it.valueRef() *= d(random);
+  int laterIterations = 0;
+  EXPECT_LT(solve(later, laterIterations), 1e-8);
+  EXPECT_LT(laterIterations, 80);
+  // Mismatched sizes and coordinates are refused; the hierarchy is then not ready.
+  EXPECT_FALSE(amg.setup(lower, shift, std::vector<int>(3)).ok);
+  std::vector<int> bad = function;
+  bad[0] = 3;
+  EXPECT_FALSE(amg.setup(lower, shift, bad).ok);
 }
 
 TEST(MapOptimization, RejectsAFoldedBoundaryAndBadSizes)
