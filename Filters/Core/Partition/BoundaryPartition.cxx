@@ -27,6 +27,15 @@ using Normals = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 constexpr int GuideMergeRounds = 20;
 
+// A round of neck widening moves each side of a neck out by about one ring of triangles
+// (the height of a triangle, about 0.9 edge lengths), so a neck of zero width needs about
+// widthEdges / 2 rounds; twice that and two more leave room for rounds a lock or the layout
+// rules hold back.
+int neckWideningRounds(double widthEdges)
+{
+  return int(std::ceil(widthEdges)) + 2;
+}
+
 // Triangle normals diffused over about radius on the dual graph: (M + radius^2 K) x = M n,
 // M the triangle areas, K the finite-volume stiffness l / |c_t - c_s| across each edge (c
 // the centroids), scaled across creases by evocube's smoothness factor
@@ -442,6 +451,11 @@ std::string inputProblem(const SurfaceMesh& surface, const Eigen::Matrix3d& fram
     return "the surface has non-finite point coordinates";
   if (!std::isfinite(options.layoutScale) || !std::isfinite(options.creaseWidth))
     return "the layout scale and the crease width must be finite numbers";
+  // A huge width would make every neck search cover the whole surface.
+  if (!std::isfinite(options.neckWidth) || !std::isfinite(options.neckStretch) ||
+    options.neckWidth > 100 || (options.neckWidth > 0 && options.neckStretch < 1))
+    return "the neck width must be a finite number of edge lengths up to 100 (0: off) and "
+           "the neck stretch at least 1";
   const int triangleCount = int(surface.triangles.rows());
   if (options.lockedLabels.empty())
     return {};
@@ -683,19 +697,27 @@ PartitionResult partitionByDominantNormal(const SurfaceMesh& surface,
   // travel to where the normals change, then the full energy straightens them.
   PartitionCosts fidelityOnly = costs;
   std::fill(fidelityOnly.edgeWeight.begin(), fidelityOnly.edgeWeight.end(), 0.0);
+  // Then the necks of the polished layout are widened (docs/decisions.md section 35), before
+  // the candidates are compared, so a candidate pays for its widening in energy.
+  const NeckRule neckRule{ options.neckWidth, options.neckStretch };
   auto polish = [&](std::vector<int>& valid) {
     descendValidLayout(mesh, fidelityOnly, valid, maxMoves);
     descendValidLayout(mesh, costs, valid, maxMoves);
+    return widenNecks(
+      mesh, costs, valid, neckRule, neckWideningRounds(neckRule.widthEdges), maxMoves);
   };
   struct Candidate
   {
     double energy;
     std::vector<int> labels;
     std::string method;
+    NeckRepair necks;
   };
   std::vector<Candidate> candidates;
-  auto consider = [&](std::vector<int>& labels, const std::string& method) {
-    candidates.push_back({ labellingEnergy(mesh, costs, labels), std::move(labels), method });
+  auto consider = [&](std::vector<int>& labels, const std::string& method,
+                    const NeckRepair& necks) {
+    candidates.push_back(
+      { labellingEnergy(mesh, costs, labels), std::move(labels), method, necks });
   };
 
   // Candidate 1: the smoothed dominant-normal labels, cleaned up.
@@ -710,8 +732,8 @@ PartitionResult partitionByDominantNormal(const SurfaceMesh& surface,
   else
   {
     std::vector<int> polished = labels;
-    polish(polished);
-    consider(polished, "dominant normal");
+    const NeckRepair necks = polish(polished);
+    consider(polished, "dominant normal", necks);
   }
 
   // Candidates 2 to 4: a sweep along each axis, following the coarser guide.
@@ -728,14 +750,14 @@ PartitionResult partitionByDominantNormal(const SurfaceMesh& surface,
         continue;
       }
       descendValidLayout(mesh, guided, swept, maxMoves);
-      polish(swept);
+      const NeckRepair necks = polish(swept);
       if (const int broken = firstBrokenLock(costs.locked, swept); broken >= 0)
       {
         drop("the " + method + " could not keep triangle " + std::to_string(broken) +
           " locked to '" + patchName(costs.locked[broken]) + "'");
         continue;
       }
-      consider(swept, method);
+      consider(swept, method, necks);
     }
   }
 
@@ -746,7 +768,11 @@ PartitionResult partitionByDominantNormal(const SurfaceMesh& surface,
   // HT_PARTITION_TRACE: each candidate's energy and why the others were dropped.
   if (std::getenv("HT_PARTITION_TRACE"))
     for (const Candidate& candidate : candidates)
-      std::fprintf(stderr, "partition candidate %s: energy %.6g\n", candidate.method.c_str(), candidate.energy);
+      std::fprintf(stderr,
+        "partition candidate %s: energy %.6g, necks %d -> %d, %d triangles moved%s\n",
+        candidate.method.c_str(), candidate.energy, candidate.necks.necksBefore,
+        candidate.necks.necksAfter, candidate.necks.trianglesMoved,
+        candidate.necks.undone ? " (undone)" : "");
   for (Candidate& candidate : candidates)
   {
     const CubeLayoutReport check = checkCubeLayout(surface, mesh.twin, candidate.labels);
@@ -758,6 +784,9 @@ PartitionResult partitionByDominantNormal(const SurfaceMesh& surface,
     layout = check;
     result.patchOfTriangle = std::move(candidate.labels);
     result.method = candidate.method;
+    result.necksFound = candidate.necks.necksBefore;
+    result.necksLeft = candidate.necks.necksAfter;
+    result.neckTrianglesMoved = candidate.necks.trianglesMoved;
     break;
   }
   if (std::getenv("HT_PARTITION_TRACE") && !problems.empty())

@@ -62,6 +62,15 @@ struct PartitionOptions
   // CAD part keeps its borders on its sharp edges; creaseWidth <= 0 diffuses across them.
   double layoutScale = 0.1;
   double creaseWidth = 0.25;
+  // Necks (PartitionNecks.h): two borders of one patch closer than neckWidth local edge
+  // lengths through the patch while its boundary between them is more than neckStretch
+  // times longer. Each candidate's necks are widened after its descents (widenNecks), and
+  // a layout without necks is left as it is. neckWidth 2: a tet on the boundary spans up
+  // to two surface edges, so borders closer than that can share a tet; neckStretch 5: the
+  // stretch at which a tet's MIPS reaches 10, the project's bound on the p99 (and what keeps
+  // corners above 23 degrees out). 0 turns it off. docs/decisions.md section 35.
+  double neckWidth = 2.0;
+  double neckStretch = 5.0;
   int smoothingPasses = 10; // label-smoothing sweeps over dominant-normal labels
   int maxCleanupPasses = 1; // opposite-contact repairs, each followed by island removal
   // The guide the sweeps follow is labelled on coarser terms, both given as fractions of
@@ -87,6 +96,11 @@ struct PartitionResult
                        // direction of the triangle's patch: 0 for a box, at most 2
   double energy = 0;   // labelling energy of the result (PartitionMesh.h, diffused normals)
   std::string method;  // the candidate kept: "dominant normal" or "sweep along <patch>"
+  // The kept candidate's necks ((vertex, patch) pairs with a neck partner) before and after
+  // widenNecks, and the triangles it moved.
+  int necksFound = 0;
+  int necksLeft = 0;
+  int neckTrianglesMoved = 0;
 };
 
 // Area-weighted mean of 1 - n . d_label over the triangles (n the unit normal, d the
@@ -116,7 +130,8 @@ double partitionFidelity(const SurfaceMesh& surface, const Eigen::Matrix3d& fram
 //      lowers the guide energy). Each is first moved towards the guide by single-triangle
 //      moves that keep it valid (descendValidLayout with a pull towards the guide);
 //   4. every valid candidate is improved by valid single-triangle moves on fidelity alone,
-//      then on the full energy; the one of least energy is returned.
+//      then on the full energy, and its necks are widened (neckWidth, widenNecks); the one
+//      of least energy is returned.
 // A candidate that breaks a lock is dropped. On a genus-0 surface the result is a valid
 // layout unless the surface is very coarse or the locks cannot be met; otherwise
 // layout.failedRule says, for each candidate, which rule failed and where, and

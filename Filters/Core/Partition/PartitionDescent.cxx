@@ -23,12 +23,14 @@ class ValidLayoutDescent
 {
 public:
   ValidLayoutDescent(const PartitionMesh& mesh, const PartitionCosts& costs,
-    std::vector<int>& labels)
+    std::vector<int>& labels, const NeckRule& necks)
     : mesh_(mesh)
     , costs_(costs)
     , labels_(labels)
     , count_(patchCountsAroundVertices(mesh, labels))
     , mask_(size_t(mesh.vertexCount), 0)
+    , necks_(mesh, labels, mask_, necks)
+    , guardNecks_(necks.active())
   {
     cornerCount_.fill(0);
     for (int v = 0; v < mesh.vertexCount; ++v)
@@ -84,6 +86,53 @@ public:
       }
     }
     return moves;
+  }
+
+  // widenNecks's rounds (PartitionDescent.h). Returns the triangles moved.
+  int widen(int maxRounds)
+  {
+    int moved = 0;
+    for (int round = 0; round < maxRounds; ++round)
+    {
+      const std::vector<PatchNeck> necks = necks_.all();
+      if (necks.empty())
+        break;
+      int movedThisRound = 0;
+      for (const PatchNeck& neck : necks)
+      {
+        // The triangles of other patches around the neck's path, cheapest first.
+        std::vector<std::pair<double, int>> candidates;
+        for (const int v : neck.path)
+          for (int k = mesh_.vertexStart[size_t(v)]; k < mesh_.vertexStart[size_t(v) + 1]; ++k)
+          {
+            const int t = mesh_.vertexHalfEdges[size_t(k)] / 3;
+            const int lock = costs_.locked[size_t(t)];
+            if (labels_[size_t(t)] != neck.patch && (lock < 0 || lock == neck.patch))
+              candidates.emplace_back(moveChange(t, labels_[size_t(t)], neck.patch), t);
+          }
+        std::sort(candidates.begin(), candidates.end());
+        candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+        // A triangle that touches the patch only at a vertex can join once its neighbours
+        // have: passes until one moves nothing.
+        for (bool progress = true; progress;)
+        {
+          progress = false;
+          for (const auto& candidate : candidates)
+          {
+            const int t = candidate.second, from = labels_[size_t(t)];
+            if (from == neck.patch || !keepsValid(t, from, neck.patch))
+              continue;
+            apply(t, from, neck.patch);
+            progress = true;
+            ++movedThisRound;
+          }
+        }
+      }
+      moved += movedThisRound;
+      if (movedThisRound == 0)
+        break;
+    }
+    return moved;
   }
 
 private:
@@ -165,6 +214,18 @@ private:
       const int to = candidates[k].second;
       if (!keepsValid(t, from, to))
         continue;
+      if (guardNecks_)
+      {
+        const int vertices[3] = { mesh_.vertex(t, 0), mesh_.vertex(t, 1), mesh_.vertex(t, 2) };
+        const int before = necks_.countNear(vertices, 3);
+        apply(t, from, to);
+        if (necks_.countNear(vertices, 3) > before)
+        {
+          apply(t, to, from);
+          continue;
+        }
+        return true;
+      }
       apply(t, from, to);
       return true;
     }
@@ -193,15 +254,47 @@ private:
   std::vector<int>& labels_;
   std::vector<int> count_; // #6V triangles of each patch around each vertex
   std::vector<unsigned char> mask_; // #V patches around each vertex, bit p for patch p
+  NeckFinder necks_; // reads labels_ and mask_ as they change
+  bool guardNecks_ = false;
   std::array<int, 8> cornerCount_;
   double tolerance_ = 0;
 };
 }
 
 int descendValidLayout(const PartitionMesh& mesh, const PartitionCosts& costs,
-  std::vector<int>& labels, int maxMoves)
+  std::vector<int>& labels, int maxMoves, const NeckRule& necks)
 {
-  ValidLayoutDescent descent(mesh, costs, labels);
+  ValidLayoutDescent descent(mesh, costs, labels, necks);
   return descent.run(maxMoves);
+}
+
+NeckRepair widenNecks(const PartitionMesh& mesh, const PartitionCosts& costs,
+  std::vector<int>& labels, const NeckRule& rule, int maxRounds, int maxMoves)
+{
+  NeckRepair repair;
+  if (!rule.active())
+    return repair;
+  repair.necksBefore = int(findPatchNecks(mesh, labels, rule).size());
+  repair.necksAfter = repair.necksBefore;
+  if (repair.necksBefore == 0)
+    return repair;
+  const std::vector<int> original = labels;
+  {
+    // Its moves are not guarded: a round can move a neck outwards before it is gone.
+    ValidLayoutDescent widening(mesh, costs, labels, rule);
+    widening.widen(maxRounds);
+  }
+  descendValidLayout(mesh, costs, labels, maxMoves, rule);
+  repair.necksAfter = int(findPatchNecks(mesh, labels, rule).size());
+  if (repair.necksAfter >= repair.necksBefore)
+  {
+    labels = original;
+    repair.necksAfter = repair.necksBefore;
+    repair.undone = true;
+    return repair;
+  }
+  for (size_t t = 0; t < labels.size(); ++t)
+    repair.trianglesMoved += labels[t] != original[t];
+  return repair;
 }
 }
