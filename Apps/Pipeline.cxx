@@ -290,6 +290,9 @@ bool writeParameterizeReport(const ParameterizeResult& result, double totalSecon
     json.value("border_edges", (long long)fieldNumber(p, "LayoutBorderEdges"));
     json.value("corners", (long long)fieldNumber(p, "LayoutCorners"));
     json.value("locked_triangles", (long long)fieldNumber(p, "LockedTriangles"));
+    json.value("necks_found", (long long)fieldNumber(p, "PartitionNecksFound"));
+    json.value("necks_left", (long long)fieldNumber(p, "PartitionNecksLeft"));
+    json.value("neck_triangles_moved", (long long)fieldNumber(p, "PartitionNeckTrianglesMoved"));
     std::vector<double> areas, frame;
     for (int patch = 0; patch < ht::PatchCount; ++patch)
       areas.push_back(fieldNumber(p, ("PatchArea_" + std::string(ht::patchName(patch))).c_str()));

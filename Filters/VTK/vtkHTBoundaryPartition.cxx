@@ -6,6 +6,7 @@
 #include "FlatElements.h"
 #include "FrameSearch.h"
 #include "PartitionMesh.h"
+#include "PartitionNecks.h"
 #include "vtkHTCoreAdapter.h"
 #include "vtkHTParallel.h"
 
@@ -185,6 +186,13 @@ void setSearchFields(vtkFieldData* fields, const ht::FrameSearchReport& search)
   vtkHTCoreAdapter::setField(fields, "FrameSearchSeconds", search.seconds);
 }
 
+void setNeckFields(vtkFieldData* fields, const std::array<int, 3>& necks)
+{
+  vtkHTCoreAdapter::setField(fields, "PartitionNecksFound", double(necks[0]));
+  vtkHTCoreAdapter::setField(fields, "PartitionNecksLeft", double(necks[1]));
+  vtkHTCoreAdapter::setField(fields, "PartitionNeckTrianglesMoved", double(necks[2]));
+}
+
 void setPartitionFields(vtkFieldData* fields, const ht::CubeLayoutReport& layout,
   const Eigen::Matrix3d& frame, double fidelity, double energy, const std::string& method,
   int lockedTriangles)
@@ -336,6 +344,9 @@ int vtkHTBoundaryPartition::RequestData(
   ht::CubeLayoutReport layout;
   std::string method;
   double energy = 0;
+  // (vertex, patch) pairs with a neck partner (PartitionNecks.h) before and after the
+  // widening, and the triangles it moved; user labels are not widened, only counted.
+  std::array<int, 3> necks{};
   if (this->Method == UserLabels)
   {
     ok = userLabels(input, labelled, this->PatchArrayName, boundary.surface, labels);
@@ -348,8 +359,13 @@ int vtkHTBoundaryPartition::RequestData(
     method = "user labels";
     ht::PartitionMesh partitionMesh;
     if (layout.valid && ht::buildPartitionMesh(boundary.surface, partitionMesh))
+    {
       energy = ht::labellingEnergy(partitionMesh,
         ht::partitionCosts(partitionMesh, frame, ht::PartitionOptions().smoothness, {}), labels);
+      const ht::PartitionOptions defaults;
+      necks[0] = necks[1] = int(ht::findPatchNecks(partitionMesh, labels,
+        ht::NeckRule{ defaults.neckWidth, defaults.neckStretch }).size());
+    }
   }
   else
   {
@@ -359,6 +375,7 @@ int vtkHTBoundaryPartition::RequestData(
     layout = partition.layout;
     method = partition.method;
     energy = partition.energy;
+    necks = { partition.necksFound, partition.necksLeft, partition.neckTrianglesMoved };
   }
   if (!layout.valid)
   {
@@ -414,6 +431,7 @@ int vtkHTBoundaryPartition::RequestData(
 
   vtkFieldData* fields = output->GetFieldData();
   setPartitionFields(fields, layout, frame, fidelity, energy, method, lockedTriangles);
+  setNeckFields(fields, necks);
   setSearchFields(fields, search);
   setSearchFields(surfaceOutput->GetFieldData(), search);
   vtkHTCoreAdapter::setField(fields, "PartitionLabellingSeconds", labellingSeconds);
@@ -441,6 +459,7 @@ int vtkHTBoundaryPartition::RequestData(
   surfaceOutput->GetPointData()->PassData(output->GetPointData());
   setPartitionFields(
     surfaceOutput->GetFieldData(), layout, frame, fidelity, energy, method, lockedTriangles);
+  setNeckFields(surfaceOutput->GetFieldData(), necks);
   vtkHTCoreAdapter::setField(
     surfaceOutput->GetFieldData(), "PartitionLabellingSeconds", labellingSeconds);
   vtkHTCoreAdapter::setField(surfaceOutput->GetFieldData(), "FlatSplitSeconds", splitSeconds);

@@ -17,7 +17,9 @@
  *   weighted mean of 1 - n . d), PartitionEnergy, PartitionMethod, PartitionFrame (9
  *   values, rows u, v, w), LockedTriangles, LayoutValid, LayoutRule_<rule> (1 per rule of
  *   the cube-layout check that holds), LayoutCorners, LayoutBorderEdges,
- *   PatchTriangles_<patch>, PatchArea_<patch>, PartitionLabellingSeconds,
+ *   PatchTriangles_<patch>, PatchArea_<patch>, PartitionNecksFound, PartitionNecksLeft,
+ *   PartitionNeckTrianglesMoved (the necks widened, PartitionNecks.h; user labels are only
+ *   counted), PartitionLabellingSeconds,
  *   FlatSplitSeconds. Output 1 carries the same field data. With Frame = Search also
  *   FrameSearchTurns (3 values per candidate, degrees about the principal axes),
  *   FrameSearchInverted and FrameSearchRepaired (inverted tets plus outside vertices of
