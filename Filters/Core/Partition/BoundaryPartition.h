@@ -66,9 +66,10 @@ struct PartitionOptions
   // lengths through the patch while its boundary between them is more than neckStretch
   // times longer. Each candidate's necks are widened after its descents (widenNecks), and
   // a layout without necks is left as it is. neckWidth 2: a tet on the boundary spans up
-  // to two surface edges, so borders closer than that can share a tet; neckStretch 5: the
-  // stretch at which a tet's MIPS reaches 10, the project's bound on the p99 (and what keeps
-  // corners above 23 degrees out). 0 turns it off. docs/decisions.md section 35.
+  // to two surface edges, so borders closer than that can share a tet; neckStretch 5: a tet
+  // stretched 5 times (volume kept) has MIPS 8.5, under the project's bound of 10 on the
+  // p99, and corners above 23 degrees stay out. neckWidth 0 turns it off.
+  // docs/decisions.md section 35.
   double neckWidth = 2.0;
   double neckStretch = 5.0;
   int smoothingPasses = 10; // label-smoothing sweeps over dominant-normal labels
