@@ -7,14 +7,15 @@
         Second stage. Labels each boundary triangle 0..5 (front, back, left, right, top, bottom)
         by the direction its normal points to in a frame (the shape's principal axes matched to
         x, y, z, the world axes, or the world axes turned by a rotation), with short borders,
-        and builds a valid cube layout. Labels can be locked with a cell array LockedPatchId
+        and builds a valid cube layout, widened where two borders of a patch come within two
+        edges of each other away from their corner. Labels can be locked with a cell array LockedPatchId
         (-1 free, 0..5 locked) on a surface on the second input, or taken whole from its
         PatchId array (Method User Labels). The layout is checked: six disks, each touching
         the four non-opposite patches, 8 corners; an invalid layout stops with the failed
         rule. Output 0 is the tet mesh with the point array PatchMask (bit p: vertex on patch
         p); output 1 the boundary surface with the cell array PatchId. Both carry the
         quality figures as field data (PartitionFidelity, LayoutBorderEdges,
-        LayoutRule_*, PatchArea_*, PartitionMethod).
+        LayoutRule_*, PatchArea_*, PartitionMethod, PartitionNecksFound, PartitionNecksLeft).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
