@@ -90,38 +90,49 @@ Status SystemsAmg::setup(
   for (int f : function)
     if (f < 0 || f > 2)
       return Status::failure("systems AMG: an unknown's coordinate is not 0, 1 or 2");
-  // Full rows (hypre takes the whole symmetric matrix), the shift on the diagonal.
-  Eigen::SparseMatrix<double, Eigen::RowMajor> full = lower.selfadjointView<Eigen::Lower>();
-  if (shift != 0)
-    for (Eigen::Index i = 0; i < n; ++i)
-      full.coeffRef(i, i) += shift;
-  full.makeCompressed();
-
   std::lock_guard<std::mutex> lock(runtime.mutex());
   if (!impl_)
     impl_ = std::make_unique<Impl>();
   Impl& h = *impl_;
+  // The last hierarchy goes first, and the full copy below before the new one is set up:
+  // at 300k vertices each is hundreds of MB.
   h.release();
   static_assert(sizeof(HYPRE_Real) == sizeof(double), "hypre must use double precision");
   static_assert(sizeof(HYPRE_Int) == sizeof(int), "hypre's HYPRE_Int must be an int");
   const MPI_Comm comm = MPI_COMM_SELF;
   const HYPRE_BigInt last = HYPRE_BigInt(n - 1);
   h.indices.resize(size_t(n));
-  std::vector<HYPRE_Int> rowSizes(static_cast<size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i)
-  {
     h.indices[size_t(i)] = HYPRE_BigInt(i);
-    rowSizes[size_t(i)] = HYPRE_Int(full.outerIndexPtr()[i + 1] - full.outerIndexPtr()[i]);
+  {
+    // Full rows (hypre takes the whole symmetric matrix), the shift on the diagonal.
+    Eigen::SparseMatrix<double, Eigen::RowMajor, int> full = lower.selfadjointView<Eigen::Lower>();
+    if (shift != 0)
+      for (Eigen::Index i = 0; i < n; ++i)
+        full.coeffRef(i, i) += shift;
+    full.makeCompressed();
+    std::vector<HYPRE_Int> rowSizes(static_cast<size_t>(n));
+    for (Eigen::Index i = 0; i < n; ++i)
+      rowSizes[size_t(i)] = HYPRE_Int(full.outerIndexPtr()[i + 1] - full.outerIndexPtr()[i]);
+    // hypre's column indices are Eigen's where HYPRE_BigInt is an int (no copy).
+    std::vector<HYPRE_BigInt> columnCopy;
+    const HYPRE_BigInt* columns = nullptr;
+    if constexpr (sizeof(HYPRE_BigInt) == sizeof(int))
+      columns = reinterpret_cast<const HYPRE_BigInt*>(full.innerIndexPtr());
+    else
+    {
+      columnCopy.assign(full.innerIndexPtr(), full.innerIndexPtr() + full.nonZeros());
+      columns = columnCopy.data();
+    }
+    HYPRE_IJMatrixCreate(comm, 0, last, 0, last, &h.matrix);
+    HYPRE_IJMatrixSetObjectType(h.matrix, HYPRE_PARCSR);
+    const std::vector<HYPRE_Int> noOffProcessEntries(static_cast<size_t>(n), 0);
+    HYPRE_IJMatrixSetDiagOffdSizes(h.matrix, rowSizes.data(), noOffProcessEntries.data());
+    HYPRE_IJMatrixInitialize(h.matrix);
+    HYPRE_IJMatrixSetValues(h.matrix, HYPRE_Int(n), rowSizes.data(), h.indices.data(), columns, full.valuePtr());
+    HYPRE_IJMatrixAssemble(h.matrix);
+    HYPRE_IJMatrixGetObject(h.matrix, reinterpret_cast<void**>(&h.A));
   }
-  const std::vector<HYPRE_BigInt> columns(full.innerIndexPtr(), full.innerIndexPtr() + full.nonZeros());
-  HYPRE_IJMatrixCreate(comm, 0, last, 0, last, &h.matrix);
-  HYPRE_IJMatrixSetObjectType(h.matrix, HYPRE_PARCSR);
-  const std::vector<HYPRE_Int> noOffProcessEntries(static_cast<size_t>(n), 0);
-  HYPRE_IJMatrixSetDiagOffdSizes(h.matrix, rowSizes.data(), noOffProcessEntries.data());
-  HYPRE_IJMatrixInitialize(h.matrix);
-  HYPRE_IJMatrixSetValues(h.matrix, HYPRE_Int(n), rowSizes.data(), h.indices.data(), columns.data(), full.valuePtr());
-  HYPRE_IJMatrixAssemble(h.matrix);
-  HYPRE_IJMatrixGetObject(h.matrix, reinterpret_cast<void**>(&h.A));
   h.zeros = Eigen::VectorXd::Zero(n);
   for (auto [vector, object] : { std::pair{ &h.rhs, &h.b }, std::pair{ &h.x, &h.y } })
   {
