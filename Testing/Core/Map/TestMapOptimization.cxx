@@ -185,16 +185,42 @@ TEST(MapOptimization, KeepsTheIdentityOfAScaledCube)
   EXPECT_NEAR(report.energyAfter, 2.0 * (1 + ht::MapOptimizationOptions().boundaryWeight), 1e-9);
 }
 
+namespace
+{
+// The cube's identity map tangled: 0 random folds of every interior vertex, 1 a layer
+// squeezed by u = x^8, 2 the interior twisted about the z axis by up to 150 degrees.
+ht::Points tangledCube(const Cube& c, int construction)
+{
+  ht::Points x = c.identity();
+  if (construction == 0)
+  {
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> d(-0.35, 0.35);
+    for (Eigen::Index i = 0; i < x.rows(); ++i)
+      if (c.masks[size_t(i)] == 0)
+        for (int k = 0; k < 3; ++k)
+          x(i, k) += d(random) * c.scales[k];
+  }
+  else if (construction == 1)
+    x.col(0) = c.mesh.points.col(0).array().pow(8.0).matrix() * c.scales[0];
+  else
+    for (Eigen::Index i = 0; i < x.rows(); ++i)
+    {
+      if (c.masks[size_t(i)] != 0)
+        continue;
+      const Eigen::Vector2d p(x(i, 0) - 0.5 * c.scales[0], x(i, 1) - 0.5 * c.scales[1]);
+      const double angle = 2.6 * (1 - 2 * std::max(std::abs(p[0] / c.scales[0]), std::abs(p[1] / c.scales[1])));
+      x(i, 0) = 0.5 * c.scales[0] + std::cos(angle) * p[0] - std::sin(angle) * p[1];
+      x(i, 1) = 0.5 * c.scales[1] + std::sin(angle) * p[0] + std::cos(angle) * p[1];
+    }
+  return x;
+}
+}
+
 TEST(MapOptimization, ClearsInteriorFoldsAndKeepsFixedCoordinatesExact)
 {
   Cube c;
-  ht::Points x = c.identity();
-  std::mt19937 random(3);
-  std::uniform_real_distribution<double> d(-0.35, 0.35);
-  for (Eigen::Index i = 0; i < x.rows(); ++i)
-    if (c.masks[size_t(i)] == 0)
-      for (int k = 0; k < 3; ++k)
-        x(i, k) += d(random) * c.scales[k];
+  ht::Points x = tangledCube(c, 0);
   const int before = ht::measureMapQuality(c.mesh, x).inverted;
   ASSERT_GT(before, 50);
   ht::MapOptimizationReport report;
@@ -397,8 +423,7 @@ TEST(MapOptimization, UnsqueezesALayerAndSlidesTheBoundary)
   // u = x^8: the layer near x = 0 is squeezed (det J down to about 1e-5), the face
   // positions of the side patches with it. The optimization lets the boundary slide.
   Cube c;
-  ht::Points x = c.identity();
-  x.col(0) = c.mesh.points.col(0).array().pow(8.0).matrix() * c.scales[0];
+  ht::Points x = tangledCube(c, 1);
   ht::MapOptimizationReport report;
   const ht::Status ok = ht::optimizeMap(c.mesh, c.masks, c.scales, c.triangles, c.patches, x, report);
   ASSERT_TRUE(ok.ok) << ok.message;
@@ -494,36 +519,6 @@ TEST(MapOptimization, UntwistsTheInteriorAboutAnAxis)
 // The Newton systems preconditioned by an AMG hierarchy (NewtonSolver::Amg) instead of a
 // factorization: the folds, the twist and the squeezed layer above come out one to one
 // the same, with no factorization at all, to the same optimum.
-namespace
-{
-ht::Points tangledCube(const Cube& c, int construction)
-{
-  ht::Points x = c.identity();
-  if (construction == 0)
-  {
-    std::mt19937 random(3);
-    std::uniform_real_distribution<double> d(-0.35, 0.35);
-    for (Eigen::Index i = 0; i < x.rows(); ++i)
-      if (c.masks[size_t(i)] == 0)
-        for (int k = 0; k < 3; ++k)
-          x(i, k) += d(random) * c.scales[k];
-  }
-  else if (construction == 1)
-    x.col(0) = c.mesh.points.col(0).array().pow(8.0).matrix() * c.scales[0];
-  else
-    for (Eigen::Index i = 0; i < x.rows(); ++i)
-    {
-      if (c.masks[size_t(i)] != 0)
-        continue;
-      const Eigen::Vector2d p(x(i, 0) - 0.5 * c.scales[0], x(i, 1) - 0.5 * c.scales[1]);
-      const double angle = 2.6 * (1 - 2 * std::max(std::abs(p[0] / c.scales[0]), std::abs(p[1] / c.scales[1])));
-      x(i, 0) = 0.5 * c.scales[0] + std::cos(angle) * p[0] - std::sin(angle) * p[1];
-      x(i, 1) = 0.5 * c.scales[1] + std::sin(angle) * p[0] + std::cos(angle) * p[1];
-    }
-  return x;
-}
-}
-
 TEST(MapOptimization, TheAmgPreconditionerReachesTheFactorizationsOptimum)
 {
   if (std::string why; !ht::SystemsAmg::available(&why))
