@@ -17,6 +17,7 @@
 #define OMPI_SKIP_MPICXX 1 // MPI's C interface only: no MPI C++ library to link
 #define MPICH_SKIP_MPICXX 1
 #include "HypreRuntime.h"
+#include "HypreSystem.h"
 
 #include <HYPRE.h>
 #include <HYPRE_IJ_mv.h>
@@ -165,11 +166,10 @@ Status solveConjugateGradients(const FreeSystem& system, const SolveOptions& opt
 }
 
 #ifdef HT_HAVE_HYPRE
-// Destroys hypre objects on every return path.
+// Destroys hypre objects on every return path (the solvers before the system).
 struct HypreObjects
 {
-  HYPRE_IJMatrix matrix = nullptr;
-  HYPRE_IJVector rhs = nullptr, x = nullptr;
+  HypreSystem system;
   HYPRE_Solver pcg = nullptr, amg = nullptr;
   ~HypreObjects()
   {
@@ -177,12 +177,7 @@ struct HypreObjects
       HYPRE_ParCSRPCGDestroy(pcg);
     if (amg)
       HYPRE_BoomerAMGDestroy(amg);
-    if (x)
-      HYPRE_IJVectorDestroy(x);
-    if (rhs)
-      HYPRE_IJVectorDestroy(rhs);
-    if (matrix)
-      HYPRE_IJMatrixDestroy(matrix);
+    system.release();
     HYPRE_ClearAllErrors();
   }
 };
@@ -228,43 +223,18 @@ Status solveHypre(const FreeSystem& system, const SolveOptions& options, Eigen::
   std::lock_guard<std::mutex> lock(runtime.mutex());
   static_assert(sizeof(HYPRE_Real) == sizeof(double), "hypre must use double precision");
 
-  const MPI_Comm comm = MPI_COMM_SELF;
-  const HYPRE_BigInt last = system.size - 1;
   HypreObjects h;
   std::vector<HYPRE_Int> rowSizes(size_t(system.size));
   for (int r = 0; r < system.size; ++r)
     rowSizes[size_t(r)] = system.rowStart[size_t(r) + 1] - system.rowStart[size_t(r)];
-  std::vector<HYPRE_BigInt> rows(size_t(system.size));
-  for (int r = 0; r < system.size; ++r)
-    rows[size_t(r)] = r;
   std::vector<HYPRE_BigInt> columns(system.columns.begin(), system.columns.end());
-
-  HYPRE_IJMatrixCreate(comm, 0, last, 0, last, &h.matrix);
-  HYPRE_IJMatrixSetObjectType(h.matrix, HYPRE_PARCSR);
-  const std::vector<HYPRE_Int> noOffProcessEntries(size_t(system.size), 0);
-  HYPRE_IJMatrixSetDiagOffdSizes(h.matrix, rowSizes.data(), noOffProcessEntries.data());
-  HYPRE_IJMatrixInitialize(h.matrix);
-  HYPRE_IJMatrixSetValues(
-    h.matrix, system.size, rowSizes.data(), rows.data(), columns.data(), system.entries.data());
-  HYPRE_IJMatrixAssemble(h.matrix);
-  HYPRE_ParCSRMatrix A = nullptr;
-  HYPRE_IJMatrixGetObject(h.matrix, reinterpret_cast<void**>(&A));
-
   const Eigen::VectorXd start0 =
     system.guess.size() == system.size ? system.guess : Eigen::VectorXd::Zero(system.size);
-  HYPRE_ParVector b = nullptr, solution = nullptr;
-  for (auto [vector, data, object] :
-    { std::tuple(&h.rhs, system.rhs.data(), &b), std::tuple(&h.x, start0.data(), &solution) })
-  {
-    HYPRE_IJVectorCreate(comm, 0, last, vector);
-    HYPRE_IJVectorSetObjectType(*vector, HYPRE_PARCSR);
-    HYPRE_IJVectorInitialize(*vector);
-    HYPRE_IJVectorSetValues(*vector, system.size, rows.data(), data);
-    HYPRE_IJVectorAssemble(*vector);
-    HYPRE_IJVectorGetObject(*vector, reinterpret_cast<void**>(object));
-  }
-  if (HYPRE_GetError())
+  if (!h.system.assemble(system.size, rowSizes.data(), columns.data(), system.entries.data(), system.rhs.data(),
+        start0.data()))
     return Status::failure("hypre could not assemble the free block");
+  HYPRE_ParCSRMatrix A = h.system.matrix();
+  HYPRE_ParVector b = h.system.rhs(), solution = h.system.solution();
 
   const AmgOptions& amg = options.amg;
   HYPRE_BoomerAMGCreate(&h.amg);
@@ -286,7 +256,7 @@ Status solveHypre(const FreeSystem& system, const SolveOptions& options, Eigen::
   HYPRE_BoomerAMGSetMaxIter(h.amg, 1); // one V-cycle per PCG step
   HYPRE_BoomerAMGSetTol(h.amg, 0.0);
 
-  HYPRE_ParCSRPCGCreate(comm, &h.pcg);
+  HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &h.pcg);
   HYPRE_ParCSRPCGSetTol(h.pcg, options.tolerance);
   HYPRE_ParCSRPCGSetAbsoluteTol(h.pcg, 0.0);
   HYPRE_ParCSRPCGSetMaxIter(h.pcg, options.maxIterations);
@@ -304,7 +274,7 @@ Status solveHypre(const FreeSystem& system, const SolveOptions& options, Eigen::
   HYPRE_ParCSRPCGGetFinalRelativeResidualNorm(h.pcg, &finalResidual);
   info.iterations = int(iterations);
   x.resize(system.size);
-  HYPRE_IJVectorGetValues(h.x, system.size, rows.data(), x.data());
+  h.system.getSolution(x.data());
   if (HYPRE_GetError() & ~HYPRE_ERROR_CONV)
     return Status::failure("the hypre PCG solve failed");
   if (!(finalResidual <= options.tolerance))

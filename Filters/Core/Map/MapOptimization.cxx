@@ -1002,9 +1002,12 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
             solved = conjugateGradients(cycle, options.maxAmgIterations, false, true, d);
             // Not even a fresh hierarchy solves it (a heavily tangled map: seen on a cube
             // with random folds, never on a harmonic map's): this step is factored.
+            // The stale limit follows the last fresh hierarchy that converged: an
+            // unconverged one's count is the cap, not its need.
             if (!solved)
               ++report.amgUnconverged;
-            amgFreshIterations = lastConjugateGradients;
+            else
+              amgFreshIterations = lastConjugateGradients;
           }
         }
         if (solved)

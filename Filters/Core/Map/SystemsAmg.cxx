@@ -1,16 +1,11 @@
 #include "SystemsAmg.h"
 
 #ifdef HT_HAVE_HYPRE
-#define OMPI_SKIP_MPICXX 1 // MPI's C interface only: no MPI C++ library to link
-#define MPICH_SKIP_MPICXX 1
 #include "HypreRuntime.h"
+#include "HypreSystem.h"
 
-#include <HYPRE.h>
-#include <HYPRE_IJ_mv.h>
-#include <HYPRE_parcsr_ls.h>
 #include <HYPRE_utilities.h>
 #include <_hypre_utilities.h> // hypre_CTAlloc: the dof functions are freed by hypre
-#include <mpi.h>
 
 #include <cstdlib>
 #include <mutex>
@@ -21,30 +16,16 @@ namespace ht
 #ifdef HT_HAVE_HYPRE
 struct SystemsAmg::Impl
 {
-  HYPRE_IJMatrix matrix = nullptr;
-  HYPRE_IJVector rhs = nullptr, x = nullptr;
-  HYPRE_ParCSRMatrix A = nullptr;
-  HYPRE_ParVector b = nullptr, y = nullptr;
+  HypreSystem system;
   HYPRE_Solver amg = nullptr;
-  std::vector<HYPRE_BigInt> indices;
-  mutable Eigen::VectorXd zeros;
 
   void release()
   {
     if (amg)
       HYPRE_BoomerAMGDestroy(amg);
-    if (x)
-      HYPRE_IJVectorDestroy(x);
-    if (rhs)
-      HYPRE_IJVectorDestroy(rhs);
-    if (matrix)
-      HYPRE_IJMatrixDestroy(matrix);
-    HYPRE_ClearAllErrors();
     amg = nullptr;
-    x = rhs = nullptr;
-    matrix = nullptr;
-    A = nullptr;
-    b = y = nullptr;
+    system.release();
+    HYPRE_ClearAllErrors();
   }
   ~Impl() { release(); }
 };
@@ -75,7 +56,7 @@ bool SystemsAmg::ready() const
 
 int SystemsAmg::rows() const
 {
-  return impl_ ? int(impl_->indices.size()) : 0;
+  return impl_ ? int(impl_->system.rows()) : 0;
 }
 
 Status SystemsAmg::setup(
@@ -99,11 +80,6 @@ Status SystemsAmg::setup(
   h.release();
   static_assert(sizeof(HYPRE_Real) == sizeof(double), "hypre must use double precision");
   static_assert(sizeof(HYPRE_Int) == sizeof(int), "hypre's HYPRE_Int must be an int");
-  const MPI_Comm comm = MPI_COMM_SELF;
-  const HYPRE_BigInt last = HYPRE_BigInt(n - 1);
-  h.indices.resize(size_t(n));
-  for (Eigen::Index i = 0; i < n; ++i)
-    h.indices[size_t(i)] = HYPRE_BigInt(i);
   {
     // Full rows (hypre takes the whole symmetric matrix), the shift on the diagonal.
     Eigen::SparseMatrix<double, Eigen::RowMajor, int> full = lower.selfadjointView<Eigen::Lower>();
@@ -124,24 +100,11 @@ Status SystemsAmg::setup(
       columnCopy.assign(full.innerIndexPtr(), full.innerIndexPtr() + full.nonZeros());
       columns = columnCopy.data();
     }
-    HYPRE_IJMatrixCreate(comm, 0, last, 0, last, &h.matrix);
-    HYPRE_IJMatrixSetObjectType(h.matrix, HYPRE_PARCSR);
-    const std::vector<HYPRE_Int> noOffProcessEntries(static_cast<size_t>(n), 0);
-    HYPRE_IJMatrixSetDiagOffdSizes(h.matrix, rowSizes.data(), noOffProcessEntries.data());
-    HYPRE_IJMatrixInitialize(h.matrix);
-    HYPRE_IJMatrixSetValues(h.matrix, HYPRE_Int(n), rowSizes.data(), h.indices.data(), columns, full.valuePtr());
-    HYPRE_IJMatrixAssemble(h.matrix);
-    HYPRE_IJMatrixGetObject(h.matrix, reinterpret_cast<void**>(&h.A));
-  }
-  h.zeros = Eigen::VectorXd::Zero(n);
-  for (auto [vector, object] : { std::pair{ &h.rhs, &h.b }, std::pair{ &h.x, &h.y } })
-  {
-    HYPRE_IJVectorCreate(comm, 0, last, vector);
-    HYPRE_IJVectorSetObjectType(*vector, HYPRE_PARCSR);
-    HYPRE_IJVectorInitialize(*vector);
-    HYPRE_IJVectorSetValues(*vector, HYPRE_Int(n), h.indices.data(), h.zeros.data());
-    HYPRE_IJVectorAssemble(*vector);
-    HYPRE_IJVectorGetObject(*vector, reinterpret_cast<void**>(object));
+    if (!h.system.assemble(HYPRE_Int(n), rowSizes.data(), columns, full.valuePtr()))
+    {
+      h.release();
+      return Status::failure("systems AMG: hypre could not assemble the system");
+    }
   }
   // Settings measured on armadillo's Newton systems (240,770 unknowns; docs/decisions.md
   // section 25, "Session 12"): HMIS coarsening, extended+i interpolation of at most 4
@@ -163,7 +126,7 @@ Status SystemsAmg::setup(
   for (Eigen::Index i = 0; i < n; ++i)
     dofFunction[i] = HYPRE_Int(function[size_t(i)]);
   HYPRE_BoomerAMGSetDofFunc(h.amg, dofFunction);
-  HYPRE_BoomerAMGSetup(h.amg, h.A, h.b, h.y);
+  HYPRE_BoomerAMGSetup(h.amg, h.system.matrix(), h.system.rhs(), h.system.solution());
   if (HYPRE_GetError())
   {
     h.release();
@@ -174,14 +137,12 @@ Status SystemsAmg::setup(
 
 void SystemsAmg::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
 {
-  const Impl& h = *impl_;
-  const HYPRE_Int n = HYPRE_Int(h.indices.size());
+  Impl& h = *impl_;
   std::lock_guard<std::mutex> lock(HypreRuntime::instance().mutex());
-  HYPRE_IJVectorSetValues(h.rhs, n, h.indices.data(), r.data());
-  HYPRE_IJVectorSetValues(h.x, n, h.indices.data(), h.zeros.data());
-  HYPRE_BoomerAMGSolve(h.amg, h.A, h.b, h.y);
-  z.resize(n);
-  HYPRE_IJVectorGetValues(h.x, n, h.indices.data(), z.data());
+  h.system.setRhs(r.data(), true);
+  HYPRE_BoomerAMGSolve(h.amg, h.system.matrix(), h.system.rhs(), h.system.solution());
+  z.resize(h.system.rows());
+  h.system.getSolution(z.data());
 }
 #else
 struct SystemsAmg::Impl
