@@ -228,7 +228,7 @@ int vtkHTHexMesh::RequestData(vtkInformation*, vtkInformationVector** inputVecto
   vtkHTCoreAdapter::setField(fields, "InvertedHexahedraBefore", double(report.before.inverted));
   vtkHTCoreAdapter::setField(fields, "OptimizationIterations", double(report.iterations));
   vtkHTCoreAdapter::setField(fields, "OptimizationSeconds", report.seconds);
-  vtkHTCoreAdapter::setField(fields, "SurfaceFrozen", double(report.surfaceFrozen));
+  vtkHTCoreAdapter::setField(fields, "SurfaceHeldSteps", double(report.surfaceHeldSteps));
   vtkHTCoreAdapter::setField(fields, "PointsNotLocated", double(outside));
   if (inverted > 0)
     vtkWarningMacro(<< inverted << " hexahedra are inverted (scaled Jacobian <= 0).");

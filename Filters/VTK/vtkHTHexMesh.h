@@ -15,8 +15,8 @@
  * for an inverted cell); point arrays "UVW" and "OnSurface"; field data
  * "MinScaledJacobian", "InvertedHexahedra" (of the output), "MinScaledJacobianBefore",
  * "InvertedHexahedraBefore" (before the optimization), "OptimizationIterations",
- * "OptimizationSeconds", "SurfaceFrozen" (1: a projection failed and the surface
- * stayed from then on), "PointsNotLocated".
+ * "OptimizationSeconds", "SurfaceHeldSteps" (times no step along the surface passed and
+ * the surface points stayed for a few steps), "PointsNotLocated".
  */
 #ifndef vtkHTHexMesh_h
 #define vtkHTHexMesh_h

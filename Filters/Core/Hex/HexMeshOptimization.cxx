@@ -169,6 +169,19 @@ public:
     return sum;
   }
 
+  // Hex h's share of E_eps(x).
+  double hexEnergy(const Points& x, double eps, Eigen::Index h) const
+  {
+    const Eigen::Matrix<double, 3, 8> X = corners(x, h);
+    double sum = 0;
+    for (int e = 0; e < elementsPerHex && std::isfinite(sum); ++e)
+    {
+      const size_t i = size_t(h * elementsPerHex + e);
+      sum += weights_[i] * mapEnergyDensity(X * maps_[i], eps, options_.lambda);
+    }
+    return sum;
+  }
+
   // The pattern of the Newton matrix on the free coordinates and, per hex, where its
   // blocks go.
   void buildPattern()
@@ -341,11 +354,11 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
   if (hexes.rows() == 0)
     return Status::success();
 
-  std::vector<unsigned char> held = fixed;
   bool sliding = false;
   if (surface)
     for (Eigen::Index v = 0; v < V; ++v)
       sliding = sliding || (surface->sliding[size_t(v)] && !fixed[size_t(v)]);
+  std::vector<unsigned char> held = fixed;
   std::unique_ptr<HexOptimizer> optimizer;
 #ifdef HT_HAVE_CHOLMOD
   using Solver = Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>;
@@ -354,6 +367,17 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
 #endif
   std::unique_ptr<Solver> solver;
   // The sliding vertices' tangent planes at x (projecting them onto the surface).
+  // The sliding points at their closest points (the tangent planes unchanged).
+  const auto retract = [&](Points& y) {
+    for (Eigen::Index v = 0; v < V; ++v)
+      if (optimizer->slides(size_t(v)))
+      {
+        Eigen::Vector3d p = y.row(v).transpose(), normal;
+        surface->project(p, normal);
+        y.row(v) = p.transpose();
+      }
+  };
+  int slideAgainAt = -1;
   const auto project = [&](Points& x) {
     for (Eigen::Index v = 0; v < V; ++v)
       if (optimizer->slides(size_t(v)))
@@ -376,7 +400,7 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
     solver->analyzePattern(optimizer->matrix());
     return true;
   };
-  Points x = points, trial, previous;
+  Points x = points, trial;
   if (!setUp(x))
     return Status::failure("hex mesh optimization: " + why);
   double minDet = 0;
@@ -402,6 +426,13 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
   {
     if (!reportProgress(progress, double(iteration) / options.maxIterations, "optimize the hex mesh"))
       return Status::failure("cancelled");
+    if (slideAgainAt == iteration)
+    {
+      held = fixed;
+      sliding = true;
+      if (!setUp(x))
+        return Status::failure("hex mesh optimization: " + why);
+    }
     auto clock = std::chrono::steady_clock::now();
     const double before = optimizer->energy(x, eps);
     optimizer->assemble(x, eps, gradient);
@@ -429,11 +460,16 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
     const double slope = gradient.dot(direction);
     if (!(slope < 0))
       break;
+    // The line search along the surface: each trial's sliding points are put back at
+    // their closest points before its energy is taken (a retraction), so that every
+    // accepted step ends on the surface.
     double alpha = 1, after = infinity;
     bool accepted = false;
     for (int halving = 0; halving <= options.maxLineSearchHalvings; ++halving, alpha *= 0.5)
     {
       optimizer->step(x, direction, alpha, trial);
+      if (sliding)
+        retract(trial);
       after = optimizer->energy(trial, eps);
       if (after <= before + 1e-4 * alpha * slope)
       {
@@ -442,44 +478,25 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
       }
     }
     lineSearchSeconds += secondsSince(clock);
+    if (!accepted && sliding)
+    {
+      // No step along the surface decreases the energy (the closest point's kinks at the
+      // triangulation's edges, a crease): the surface points stay for a few steps while
+      // the interior moves, then slide again.
+      ++report.surfaceHeldSteps;
+      for (Eigen::Index v = 0; v < V; ++v)
+        held[size_t(v)] = held[size_t(v)] || surface->sliding[size_t(v)];
+      sliding = false;
+      slideAgainAt = iteration + 1 + options.surfaceHoldSteps;
+      if (!setUp(x))
+        return Status::failure("hex mesh optimization: " + why);
+      continue;
+    }
     if (!accepted)
       break;
-    previous = x;
     x.swap(trial);
     if (sliding)
-    {
-      // Back onto the surface. Should that break the barrier or undo the step's decrease,
-      // shorter steps are tried; when none holds, the step is undone and the surface
-      // points stay from here on.
-      bool projectedWell = false;
-      for (int halving = 0; halving < 6; ++halving)
-      {
-        if (halving > 0)
-        {
-          alpha *= 0.5;
-          optimizer->step(previous, direction, alpha, x);
-        }
-        project(x);
-        const double projected = optimizer->energy(x, eps);
-        projectedWell = std::isfinite(projected) && projected <= before;
-        if (projectedWell)
-        {
-          after = projected;
-          break;
-        }
-      }
-      if (!projectedWell)
-      {
-        x = previous;
-        for (Eigen::Index v = 0; v < V; ++v)
-          held[size_t(v)] = held[size_t(v)] || surface->sliding[size_t(v)];
-        sliding = false;
-        report.surfaceFrozen = true;
-        if (!setUp(x))
-          return Status::failure("hex mesh optimization: " + why);
-        continue;
-      }
-    }
+      project(x); // the tangent planes at the new points (the points are there already)
     report.iterations = iteration + 1;
     int nonPositive = 0;
     optimizer->energy(x, 0.0, &minDet, &nonPositive);
@@ -506,6 +523,8 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
       break;
   }
 
+  if (trace)
+    std::fprintf(stderr, "hex optimization: the surface held %d times\n", report.surfaceHeldSteps);
   if (trace)
     std::fprintf(stderr, "hex optimization: %d steps, assembly %.2f s, %d factorizations and solves %.2f s, line search %.2f s\n",
       report.iterations, assemblySeconds, factorizations, factorSeconds, lineSearchSeconds);

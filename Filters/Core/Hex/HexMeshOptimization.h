@@ -11,10 +11,12 @@
 // mesh's. w_he: the element's share of the reference volume.
 //
 // Unknowns: every coordinate of every vertex that is neither fixed nor sliding; fixed
-// vertices never move; sliding ones (HexSurface) move in their tangent plane and are put
-// back onto the surface after each step (when the projected step increases the energy or
-// makes it infinite, up to five halvings of the step are tried, then the step is undone
-// and the surface fixed from there on).
+// vertices never move; sliding ones (HexSurface) move in their tangent plane and every
+// trial point of the line search is put back onto the surface (project: a retraction), so
+// that each step ends on the surface. The closest point of a triangulated surface has
+// kinks at its edges (and the shape may have creases), so that sometimes no step along
+// the surface decreases the energy: then the step is undone, the surface points stay for
+// surfaceHoldSteps steps while the others move, and slide again after.
 //
 // Solver: Newton with the elements' Hessians projected onto the positive semidefinite
 // matrices (mapEnergyDensity), a sparse Cholesky factorization per step, and a
@@ -47,6 +49,9 @@ struct HexOptimizationOptions
   int maxIterations = 100;     // Newton steps in all
   double tolerance = 1e-3;     // relative energy decrease at eps = 0 that ends the run
   int maxLineSearchHalvings = 30;
+  // Steps the surface points stay put after no step along the surface passed the line
+  // search (the interior moves meanwhile); then they slide again.
+  int surfaceHoldSteps = 3;
 };
 
 struct HexOptimizationReport
@@ -59,7 +64,9 @@ struct HexOptimizationReport
   int nonPositiveBefore = 0, nonPositiveAfter = 0; // elements with det J <= 0
   double energyBefore = 0, energyAfter = 0;        // E_0 (infinite when an element is non-positive)
   bool restored = false;         // the result was worse than the input, which is returned
-  bool surfaceFrozen = false;    // a projection onto the surface failed: the surface was fixed from there on
+  // Times no step along the surface passed the line search and the surface points were
+  // held for surfaceHoldSteps.
+  int surfaceHeldSteps = 0;
   double seconds = 0;
 };
 

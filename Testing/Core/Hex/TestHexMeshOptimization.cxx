@@ -200,7 +200,7 @@ TEST(HexMeshOptimization, BallSurfacePointsSlideOnTheSphere)
             << fixedReport.after.minimum << ", sliding " << slidingReport.after.minimum << "; energy " << fixedReport.energyAfter << " fixed, "
             << slidingReport.energyAfter << " sliding\n";
   EXPECT_GT(projections, 0);
-  EXPECT_FALSE(slidingReport.surfaceFrozen);
+  EXPECT_EQ(slidingReport.surfaceHeldSteps, 0); // a sphere's closest point has no kinks
   EXPECT_EQ(slidingReport.after.inverted, 0);
   EXPECT_GT(slidingReport.after.minimum, 0.3);
   EXPECT_LT(slidingReport.energyAfter, fixedReport.energyAfter);
@@ -257,4 +257,74 @@ TEST(HexMeshOptimization, BadInputFailsWithAMessage)
   EXPECT_FALSE(s.ok);
   EXPECT_NE(s.message.find("reference"), std::string::npos);
   EXPECT_EQ((x - grid.parameter).cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(HexMeshOptimization, SurfacePointsSlideOnACreasedSurface)
+{
+  // The ball's padded 10^3 grid with its surface points on a box turned by 0.3 rad about
+  // z and 0.9 about x: the box's edges cross the grid's faces, as a shape's creases cross
+  // a map's layout. The closest point of a box has kinks at its edges, so that some steps
+  // along the surface do not pass; the surface points are then held for a few steps and
+  // slide again. They end on the box, and no hex is inverted. (Held for good from the
+  // first such step, as before session 13, 59 of the 300 stayed inverted.)
+  const ht::HexGrid grid = ht::hexGrid({ 10, 10, 10 }, true);
+  const Eigen::Matrix3d turn =
+    (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.9, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+  const double half = 0.7;
+  // The closest point of the box's surface and its face's normal.
+  const auto onBox = [&](Eigen::Vector3d& p, Eigen::Vector3d& normal) {
+    Eigen::Vector3d q = turn.transpose() * p;
+    const bool inside = (q.cwiseAbs().array() <= half).all();
+    int axis = 0;
+    if (inside)
+    {
+      (half - q.cwiseAbs().array()).minCoeff(&axis);
+      q[axis] = q[axis] >= 0 ? half : -half;
+    }
+    else
+    {
+      q = q.cwiseMax(-half).cwiseMin(half);
+      (half - q.cwiseAbs().array()).minCoeff(&axis);
+    }
+    normal = turn.col(axis) * (q[axis] >= 0 ? 1.0 : -1.0);
+    p = turn * q;
+  };
+  const auto distanceToBox = [&](const Eigen::Vector3d& p) {
+    Eigen::Vector3d q = p, n;
+    onBox(q, n);
+    return (q - p).norm();
+  };
+  ht::Points x = radialBall(grid);
+  for (Eigen::Index v = 0; v < x.rows(); ++v)
+    if (grid.onSurface[size_t(v)])
+    {
+      Eigen::Vector3d p = x.row(v).transpose(), n;
+      onBox(p, n);
+      x.row(v) = p.transpose();
+    }
+  const ht::HexMeshQuality start = ht::hexMeshQuality(x, grid.hexes);
+  ht::HexSurface box;
+  box.sliding = grid.onSurface;
+  box.project = onBox;
+  const std::vector<unsigned char> none(grid.onSurface.size(), 0);
+  ht::HexOptimizationReport report, frozenReport;
+  ht::Points frozen = x;
+  ht::HexOptimizationOptions heldForGood;
+  heldForGood.surfaceHoldSteps = heldForGood.maxIterations;
+  ASSERT_TRUE(ht::optimizeHexMesh(grid.hexes, grid.parameter, none, frozen, frozenReport, heldForGood, {}, &box).ok);
+  ASSERT_TRUE(ht::optimizeHexMesh(grid.hexes, grid.parameter, none, x, report, {}, {}, &box).ok);
+  std::cout << "ball grid on a turned box: inverted " << start.inverted << " -> " << report.after.inverted
+            << ", min scaled Jacobian " << start.minimum << " -> " << report.after.minimum << " in "
+            << report.iterations << " steps, surface held " << report.surfaceHeldSteps
+            << " times; held for good: " << frozenReport.after.inverted << " inverted\n";
+  EXPECT_GT(start.inverted, 0);
+  EXPECT_GT(report.surfaceHeldSteps, 0); // the case this test is for
+  EXPECT_EQ(report.after.inverted, 0);
+  EXPECT_FALSE(report.restored);
+  double farthest = 0;
+  for (Eigen::Index v = 0; v < x.rows(); ++v)
+    if (grid.onSurface[size_t(v)])
+      farthest = std::max(farthest, distanceToBox(x.row(v).transpose()));
+  EXPECT_LT(farthest, 1e-12);
 }
