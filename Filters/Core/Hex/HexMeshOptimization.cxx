@@ -366,28 +366,22 @@ Status optimizeHexMesh(const Hexes& hexes, const Points& reference, const std::v
   using Solver = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>;
 #endif
   std::unique_ptr<Solver> solver;
-  // The sliding vertices' tangent planes at x (projecting them onto the surface).
-  // The sliding points at their closest points (the tangent planes unchanged).
-  const auto retract = [&](Points& y) {
+  // The sliding points at their closest points; with planes, their tangent planes set
+  // there too (without: a line-search trial, the planes of the step kept).
+  const auto toSurface = [&](Points& y, bool planes) {
     for (Eigen::Index v = 0; v < V; ++v)
       if (optimizer->slides(size_t(v)))
       {
         Eigen::Vector3d p = y.row(v).transpose(), normal;
         surface->project(p, normal);
         y.row(v) = p.transpose();
+        if (planes)
+          optimizer->setTangentPlane(size_t(v), normal);
       }
   };
+  const auto retract = [&](Points& y) { toSurface(y, false); };
+  const auto project = [&](Points& y) { toSurface(y, true); };
   int slideAgainAt = -1;
-  const auto project = [&](Points& x) {
-    for (Eigen::Index v = 0; v < V; ++v)
-      if (optimizer->slides(size_t(v)))
-      {
-        Eigen::Vector3d p = x.row(v).transpose(), normal;
-        surface->project(p, normal);
-        x.row(v) = p.transpose();
-        optimizer->setTangentPlane(size_t(v), normal);
-      }
-  };
   std::string why;
   const auto setUp = [&](Points& x) {
     optimizer = std::make_unique<HexOptimizer>(hexes, held, sliding ? &surface->sliding : nullptr, options);
