@@ -169,19 +169,6 @@ public:
     return sum;
   }
 
-  // Hex h's share of E_eps(x).
-  double hexEnergy(const Points& x, double eps, Eigen::Index h) const
-  {
-    const Eigen::Matrix<double, 3, 8> X = corners(x, h);
-    double sum = 0;
-    for (int e = 0; e < elementsPerHex && std::isfinite(sum); ++e)
-    {
-      const size_t i = size_t(h * elementsPerHex + e);
-      sum += weights_[i] * mapEnergyDensity(X * maps_[i], eps, options_.lambda);
-    }
-    return sum;
-  }
-
   // The pattern of the Newton matrix on the free coordinates and, per hex, where its
   // blocks go.
   void buildPattern()
