@@ -28,7 +28,7 @@ mkdir -p "$HOME"
 # closed (docs/troubleshooting.md).
 # The scripts (gui_journey.py) end the application themselves once the event loop has
 # repainted the window and they have grabbed it: no --exit, which would quit before.
-timeout 180 xvfb-run -a -s "-screen 0 1280x1024x24" paraview --dr --script="$here/$script" \
+timeout 180 bash "$here/../../scripts/xvfb-run-retry.sh" paraview --dr --script="$here/$script" \
   >"$out_dir/gui_stdout.txt" 2>&1
 status=$?
 if [ ! -f "$result" ]; then

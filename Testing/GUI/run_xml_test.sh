@@ -40,7 +40,7 @@ log="$out_dir/gui_stdout.txt"
 # $PARAVIEW_DATA_ROOT in the XML is the repository; $PARAVIEW_TEST_ROOT is OUT_DIR.
 compare=()
 [ "$baseline" != - ] && compare=(--test-baseline="$here/Baseline/$baseline")
-timeout 170 xvfb-run -a -s "-screen 0 1280x1024x24" paraview --dr --data-directory="$root" \
+timeout 170 bash "$root/scripts/xvfb-run-retry.sh" paraview --dr --data-directory="$root" \
   --test-directory="$out_dir" --baseline-directory="$here/Baseline" --test-script="$script" \
   "${compare[@]}" --test-threshold="$threshold" --exit >"$log" 2>&1
 status=$?

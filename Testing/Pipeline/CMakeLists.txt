@@ -124,7 +124,8 @@ if (HT_BUILD_PLUGIN AND HT_PVPYTHON AND HT_XVFB_RUN)
   set_tests_properties(python.align PROPERTIES ENVIRONMENT "${ht_python_env}" LABELS "python;correspondence")
   set_tests_properties(python.plugin_pipeline python.morph_animation python.wrapped_module PROPERTIES
     ENVIRONMENT "${ht_python_env}" LABELS python)
-  # xvfb-run -a picks a free display racily: tests that start an X server run one at a time.
+  # Tests that start an X server run one at a time (each a whole ParaView; each its own display,
+  # scripts/xvfb-run-retry.sh).
   set_tests_properties(python.plugin_pipeline python.morph_animation PROPERTIES RESOURCE_LOCK xserver)
   add_test(NAME python.checkerboard_render
     COMMAND bash "${CMAKE_SOURCE_DIR}/scripts/xvfb-run-retry.sh" "${HT_PVPYTHON}" --force-offscreen-rendering
