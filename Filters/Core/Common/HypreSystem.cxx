@@ -11,30 +11,57 @@ namespace ht
 bool HypreSystem::assemble(HYPRE_Int rows, const HYPRE_Int* rowSizes, const HYPRE_BigInt* columns,
   const double* values, const double* b0, const double* x0)
 {
+  if (!this->create(rows, rowSizes))
+    return false;
+  this->setRows(0, rows, rowSizes, columns, values);
+  return this->finish(b0, x0);
+}
+
+bool HypreSystem::create(HYPRE_Int rows, const HYPRE_Int* rowSizes)
+{
   this->release();
   const MPI_Comm comm = MPI_COMM_SELF;
   const HYPRE_BigInt last = HYPRE_BigInt(rows) - 1;
   this->Indices.resize(size_t(rows));
   for (HYPRE_Int i = 0; i < rows; ++i)
     this->Indices[size_t(i)] = HYPRE_BigInt(i);
-  this->Zeros.assign(size_t(rows), 0.0);
   HYPRE_IJMatrixCreate(comm, 0, last, 0, last, &this->IJMatrix);
   HYPRE_IJMatrixSetObjectType(this->IJMatrix, HYPRE_PARCSR);
+  // Every row's size given: hypre writes the entries straight into its compressed rows.
   const std::vector<HYPRE_Int> noOffProcessEntries(size_t(rows), 0);
   HYPRE_IJMatrixSetDiagOffdSizes(this->IJMatrix, rowSizes, noOffProcessEntries.data());
   HYPRE_IJMatrixInitialize(this->IJMatrix);
+  if (HYPRE_GetError())
+  {
+    this->release();
+    return false;
+  }
+  return true;
+}
+
+void HypreSystem::setRows(HYPRE_Int first, HYPRE_Int count, const HYPRE_Int* rowSizes,
+  const HYPRE_BigInt* columns, const double* values)
+{
   // hypre's SetValues takes the row counts as non-const; it does not change them.
-  HYPRE_IJMatrixSetValues(
-    this->IJMatrix, rows, const_cast<HYPRE_Int*>(rowSizes), this->Indices.data(), columns, values);
+  HYPRE_IJMatrixSetValues(this->IJMatrix, count, const_cast<HYPRE_Int*>(rowSizes),
+    this->Indices.data() + first, columns, values);
+}
+
+bool HypreSystem::finish(const double* b0, const double* x0)
+{
+  const MPI_Comm comm = MPI_COMM_SELF;
+  const HYPRE_Int rows = this->rows();
+  const HYPRE_BigInt last = HYPRE_BigInt(rows) - 1;
   HYPRE_IJMatrixAssemble(this->IJMatrix);
   HYPRE_IJMatrixGetObject(this->IJMatrix, reinterpret_cast<void**>(&this->A));
-  for (auto [vector, first, object] : { std::tuple(&this->IJRhs, b0, &this->B),
+  this->Zeros.assign(size_t(rows), 0.0);
+  for (auto [vector, values, object] : { std::tuple(&this->IJRhs, b0, &this->B),
          std::tuple(&this->IJSolution, x0, &this->X) })
   {
     HYPRE_IJVectorCreate(comm, 0, last, vector);
     HYPRE_IJVectorSetObjectType(*vector, HYPRE_PARCSR);
     HYPRE_IJVectorInitialize(*vector);
-    HYPRE_IJVectorSetValues(*vector, rows, this->Indices.data(), first ? first : this->Zeros.data());
+    HYPRE_IJVectorSetValues(*vector, rows, this->Indices.data(), values ? values : this->Zeros.data());
     HYPRE_IJVectorAssemble(*vector);
     HYPRE_IJVectorGetObject(*vector, reinterpret_cast<void**>(object));
   }

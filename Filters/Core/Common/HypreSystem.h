@@ -30,6 +30,13 @@ public:
   // error (the system is then released).
   bool assemble(HYPRE_Int rows, const HYPRE_Int* rowSizes, const HYPRE_BigInt* columns, const double* values,
     const double* b0 = nullptr, const double* x0 = nullptr);
+  // The same in pieces, so that the caller needs no copy of the whole matrix: create with
+  // every row's size, then setRows for consecutive runs of rows (count rows from first,
+  // their entries one after another), then finish (the vectors). False as above.
+  bool create(HYPRE_Int rows, const HYPRE_Int* rowSizes);
+  void setRows(HYPRE_Int first, HYPRE_Int count, const HYPRE_Int* rowSizes, const HYPRE_BigInt* columns,
+    const double* values);
+  bool finish(const double* b0 = nullptr, const double* x0 = nullptr);
   void release();
 
   HYPRE_Int rows() const { return HYPRE_Int(this->Indices.size()); }

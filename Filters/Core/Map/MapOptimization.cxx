@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 #include <cstdio>
 #include <cstdlib>
@@ -251,8 +252,9 @@ struct Term
   int v[4];
   int tet; // its row in mesh.tets
   double weight;
-  Eigen::Matrix3d gradients; // column l: gradient of the barycentric coordinate of vertex l+1... see grad()
-  Eigen::Vector3d gradient0;
+  // Column l: the gradient of vertex l+1's barycentric coordinate; vertex 0's is minus
+  // their sum (gradientOf), not stored: 104 bytes a tet, 6.2M tets at 1M vertices.
+  Eigen::Matrix3d gradients;
 };
 
 Eigen::Matrix3d jacobianOf(const Term& t, const Points& x)
@@ -267,7 +269,7 @@ Eigen::Matrix3d jacobianOf(const Term& t, const Points& x)
 // The barycentric gradient of local vertex l of a term.
 Eigen::Vector3d gradientOf(const Term& t, int l)
 {
-  return l == 0 ? t.gradient0 : Eigen::Vector3d(t.gradients.col(l - 1));
+  return l == 0 ? Eigen::Vector3d(-t.gradients.rowwise().sum()) : Eigen::Vector3d(t.gradients.col(l - 1));
 }
 
 // A boundary triangle seen in its face plane: its two in-plane axes in the order that
@@ -289,6 +291,10 @@ double secondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
+
+// A tet's six vertex pairs, and the pair of local vertices a != b.
+constexpr int kTetPairs[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+constexpr int kPairIndex[4][4] = { { -1, 0, 1, 2 }, { 0, -1, 3, 4 }, { 1, 3, -1, 5 }, { 2, 4, 5, -1 } };
 
 class Optimizer
 {
@@ -312,10 +318,11 @@ public:
         sourceVolume += volumes[size_t(t)];
     }
     const double scale = std::cbrt(scales.prod() / sourceVolume);
-    for (Eigen::Index t = 0; t < T; ++t)
+    // The tets in the energy first, so that the terms are allocated once (at 1M vertices
+    // they are 0.8 GB; grown by doubling, up to twice that).
+    std::vector<int> kept;
+    for (Eigen::Index t = 0; t < T && !surfaceOnly; ++t)
     {
-      if (surfaceOnly)
-        continue;
       if (!(volumes[size_t(t)] > 0) || flatKind(&mesh.tets(t, 0), masks) != FlatKind::None)
       {
         ++excluded_;
@@ -323,6 +330,11 @@ public:
       }
       if (isHeld(mesh.tets(t, 0)) && isHeld(mesh.tets(t, 1)) && isHeld(mesh.tets(t, 2)) && isHeld(mesh.tets(t, 3)))
         continue; // a constant of a local solve
+      kept.push_back(int(t));
+    }
+    terms_.reserve(kept.size());
+    for (const int t : kept)
+    {
       Term term;
       Eigen::Matrix3d edges;
       for (int l = 0; l < 4; ++l)
@@ -333,7 +345,6 @@ public:
       // J = P inverse(edges): the rows of inverse(edges) are the barycentric gradients.
       const Eigen::Matrix3d inverse = edges.inverse();
       term.gradients = inverse.transpose();
-      term.gradient0 = -term.gradients.rowwise().sum();
       term.weight = volumes[size_t(t)] / sourceVolume;
       terms_.push_back(term);
     }
@@ -478,6 +489,68 @@ public:
     return total;
   }
 
+  // A vertex's first and last free coordinate (-1, -1 when it has none).
+  std::pair<int, int> freeRange(int vertex) const
+  {
+    int first = -1, last = -1;
+    for (int k = 0; k < 3; ++k)
+      if (const int d = dof_[size_t(3 * vertex + k)]; d >= 0)
+      {
+        if (first < 0)
+          first = d;
+        last = d;
+      }
+    return { first, last };
+  }
+
+  // The positions in hessian_'s values of the lower triangle of term t's 12 x 12 matrix
+  // (lowerPositions' order; dofs its free coordinates, -1 fixed), from its pair offsets.
+  // Column c of vertex lo holds lo's own coordinates from c on, then the same rows as its
+  // first column: the pair offset counts those before vertex hi's block.
+  void tetPositions(int64_t t, const int* dofs, int* out) const
+  {
+    const int* outer = hessian_.outerIndexPtr();
+    const int* offsets = &pairOffsets_[size_t(t) * 6];
+    const int* v = terms_[size_t(t)].v;
+    int firstFree[4], lastFree[4];
+    for (int a = 0; a < 4; ++a)
+    {
+      firstFree[a] = lastFree[a] = -1;
+      for (int k = 0; k < 3; ++k)
+        if (dofs[3 * a + k] >= 0)
+        {
+          if (firstFree[a] < 0)
+            firstFree[a] = dofs[3 * a + k];
+          lastFree[a] = dofs[3 * a + k];
+        }
+    }
+    int e = 0;
+    for (int p = 0; p < 12; ++p)
+      for (int q = 0; q <= p; ++q, ++e)
+      {
+        out[e] = -1;
+        int a = p / 3, b = q / 3, row = dofs[p], column = dofs[q];
+        if (row < 0 || column < 0)
+          continue;
+        if (a == b)
+        {
+          if (row < column)
+            std::swap(row, column);
+          out[e] = outer[column] + (row - column);
+          continue;
+        }
+        const int offset = offsets[kPairIndex[a][b]];
+        if (offset < 0)
+          continue;
+        if (v[a] < v[b]) // the row's vertex is the higher one
+        {
+          std::swap(row, column);
+          std::swap(a, b);
+        }
+        out[e] = outer[column] + (lastFree[b] - column + 1) + offset + (row - firstFree[a]);
+      }
+  }
+
   // The pattern of the free coordinates' Hessian (lower triangle) and, per term, where
   // each of its 78 lower entries goes (-1: a fixed coordinate).
   // The positions in hessian_'s value array of the lower triangle of a term's local
@@ -544,16 +617,28 @@ public:
     std::copy(columnStart.begin(), columnStart.end(), hessian_.outerIndexPtr());
     std::copy(rows.begin(), rows.end(), hessian_.innerIndexPtr());
     std::fill(hessian_.valuePtr(), hessian_.valuePtr() + rows.size(), 0.0);
-    positions_.assign(terms_.size() * 78, -1);
+    // Per tet, one offset per vertex pair instead of its 78 entries' positions (1/13 of
+    // the memory: at 1M vertices 0.15 GB against 1.9 GB). The free coordinates are numbered
+    // vertex by vertex, so a pair's block sits at the same place below each of the lower
+    // vertex's own entries in its columns (tetPositions).
+    pairOffsets_.assign(terms_.size() * 6, -1);
     parallelFor(int64_t(terms_.size()), tetBlock, [&](int64_t begin, int64_t end) {
       for (int64_t t = begin; t < end; ++t)
-      {
-        int local[12];
-        for (int a = 0; a < 4; ++a)
-          for (int k = 0; k < 3; ++k)
-            local[3 * a + k] = dof_[size_t(3 * terms_[size_t(t)].v[a] + k)];
-        lowerPositions(local, 12, &positions_[size_t(t) * 78]);
-      }
+        for (int pair = 0; pair < 6; ++pair)
+        {
+          int lo = terms_[size_t(t)].v[kTetPairs[pair][0]], hi = terms_[size_t(t)].v[kTetPairs[pair][1]];
+          if (hi < lo)
+            std::swap(lo, hi);
+          const auto [loFirst, loLast] = freeRange(lo);
+          const int hiFirst = freeRange(hi).first;
+          if (loFirst < 0 || hiFirst < 0 || lo == hi)
+            continue;
+          const int* first = hessian_.innerIndexPtr() + hessian_.outerIndexPtr()[loFirst];
+          const int* last = hessian_.innerIndexPtr() + hessian_.outerIndexPtr()[loFirst + 1];
+          const int* found = std::lower_bound(first, last, hiFirst);
+          if (found != last && *found == hiFirst)
+            pairOffsets_[size_t(t) * 6 + size_t(pair)] = int(found - first) - (loLast - loFirst + 1);
+        }
     });
     // A boundary triangle's edges are tet edges (or, without tets, the pattern's own).
     trianglePositions_.assign(triangles_.size() * 21, -1);
@@ -572,7 +657,8 @@ public:
   {
     gradient.setZero(freeCount_);
     std::fill(hessian_.valuePtr(), hessian_.valuePtr() + hessian_.nonZeros(), 0.0);
-    constexpr int64_t chunk = 65536;
+    // The local gradients and Hessians of a chunk of terms at a time (90 doubles a tet).
+    constexpr int64_t chunk = 16384;
     std::vector<double> local;
     for (int64_t start = 0; start < int64_t(terms_.size()); start += chunk)
     {
@@ -617,7 +703,10 @@ public:
           for (int k = 0; k < 3; ++k)
             dofs[3 * a + k] = dof_[size_t(3 * term.v[a] + k)];
       };
-      scatter(count, 90, 12, tetDofs, &positions_[size_t(start) * 78], 78, local.data(), gradient);
+      const auto tetPositionsOf = [&](int64_t c, const int* dofs, int* positions) {
+        tetPositions(start + c, dofs, positions);
+      };
+      scatter(count, 90, 12, tetDofs, tetPositionsOf, 78, local.data(), gradient);
     }
     for (int64_t start = 0; start < int64_t(triangles_.size()); start += chunk)
     {
@@ -662,22 +751,25 @@ public:
           for (int k = 0; k < 2; ++k)
             dofs[2 * a + k] = dof_[size_t(3 * term.v[a] + term.axes[k])];
       };
-      scatter(count, 27, 6, triangleDofs, &trianglePositions_[size_t(start) * 21], 21, local.data(), gradient);
+      const auto trianglePositionsOf = [&](int64_t c, const int*, int* positions) {
+        std::copy_n(&trianglePositions_[size_t(start + c) * 21], 21, positions);
+      };
+      scatter(count, 27, 6, triangleDofs, trianglePositionsOf, 21, local.data(), gradient);
     }
   }
 
   // Adds count terms' local gradients and Hessians into the gradient and hessian_, in term
   // order: term c has `stride` doubles at local + c * stride, its gradientSize gradient
   // entries on the free coordinates dofsOf(c, out) gives (-1: fixed), then the lower
-  // triangle of its Hessian, whose `entries` positions in hessian_'s values are at
-  // positions + c * entries (-1: not in it). (Split between threads by ranges of the
-  // targets it was no faster on armadillo: 0.72-0.91 s an assembly against 0.76-0.79.)
-  template <class DofsOf>
-  void scatter(int64_t count, int stride, int gradientSize, const DofsOf& dofsOf, const int* positions, int entries,
-    const double* local, Eigen::VectorXd& gradient)
+  // triangle of its Hessian, whose `entries` positions in hessian_'s values
+  // positionsOf(c, dofs, out) gives (-1: not in it). (Split between threads by ranges of
+  // the targets it was no faster on armadillo: 0.72-0.91 s an assembly against 0.76-0.79.)
+  template <class DofsOf, class PositionsOf>
+  void scatter(int64_t count, int stride, int gradientSize, const DofsOf& dofsOf, const PositionsOf& positionsOf,
+    int entries, const double* local, Eigen::VectorXd& gradient)
   {
     double* values = hessian_.valuePtr();
-    int dofs[12];
+    int dofs[12], pos[78];
     for (int64_t c = 0; c < count; ++c)
     {
       const double* out = local + c * stride;
@@ -685,7 +777,7 @@ public:
       for (int p = 0; p < gradientSize; ++p)
         if (dofs[p] >= 0)
           gradient[dofs[p]] += out[p];
-      const int* pos = positions + c * entries;
+      positionsOf(c, dofs, pos);
       for (int e = 0; e < entries; ++e)
         if (pos[e] >= 0)
           values[pos[e]] += out[gradientSize + e];
@@ -704,7 +796,7 @@ private:
   int freeCount_ = 0;
   int excluded_ = 0;
   Eigen::SparseMatrix<double> hessian_;
-  std::vector<int> positions_;
+  std::vector<int> pairOffsets_; // per term, 6: kTetPairs' offsets (-1: no block)
   std::vector<TriangleTerm> triangles_;
   std::vector<int> trianglePositions_;
 };
@@ -845,10 +937,11 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
     optimizer.buildPattern();
     report.assemblySeconds += secondsSince(setupStart);
 #ifdef HT_HAVE_CHOLMOD
-    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+    using Solver = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
 #else
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+    using Solver = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
 #endif
+    auto solver = std::make_unique<Solver>();
     bool analyzed = false, factoredOnce = false;
     Eigen::VectorXd gradient, step;
     double regularization = 1e-10;
@@ -963,16 +1056,19 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
 #ifdef HT_HAVE_CHOLMOD
         // The symbolic factorization predicts the factor's flops (it is needed for a
         // factorization anyway): AMG where one would cost more than amgMinFactorFlops.
-        Eigen::SparseMatrix<double> A = H;
-        for (Eigen::Index c = 0; c < A.cols(); ++c)
-          A.coeffRef(c, c) += shift;
-        solver.analyzePattern(A);
+        // The pattern alone (the shift's diagonal is in it): no copy of the matrix.
+        solver->analyzePattern(H);
         analyzed = true;
-        useAmg = solver.cholmod().fl > options.amgMinFactorFlops;
+        useAmg = solver->cholmod().fl > options.amgMinFactorFlops;
         if (std::getenv("HT_OPTIMIZE_TRACE"))
-          std::fprintf(stderr, "analysis: n %d nnz(A) %lld lnz %.3g flops %.3g ordering %d: %s\n", int(A.rows()),
-            (long long)A.nonZeros(), solver.cholmod().lnz, solver.cholmod().fl, solver.cholmod().selected,
+          std::fprintf(stderr, "analysis: n %d nnz(A) %lld lnz %.3g flops %.3g ordering %d: %s\n", int(H.rows()),
+            (long long)H.nonZeros(), solver->cholmod().lnz, solver->cholmod().fl, solver->cholmod().selected,
             useAmg ? "AMG" : "the factorization");
+        if (useAmg) // its symbolic factor is large where AMG is chosen, and not needed
+        {
+          solver = std::make_unique<Solver>();
+          analyzed = false;
+        }
 #else
         useAmg = true;
 #endif
@@ -1020,7 +1116,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
         // The triangular solves are memory-bound: one BLAS thread is as fast on idle
         // cores and does not spin on busy ones.
         const ScopedBlasThreads singleThreaded(1);
-        const auto backSolve = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { z = solver.solve(r); };
+        const auto backSolve = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { z = solver->solve(r); };
         Eigen::VectorXd d;
         solved = conjugateGradients(backSolve, options.maxConjugateGradients, true, false, d);
         if (solved)
@@ -1035,18 +1131,18 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
           A.coeffRef(c, c) += regularization * meanDiagonal;
         if (!analyzed)
         {
-          solver.analyzePattern(A);
+          solver->analyzePattern(A);
           analyzed = true;
 #ifdef HT_HAVE_CHOLMOD
           // The factor's size and cost (CHOLMOD picks METIS here on 3D meshes).
           if (std::getenv("HT_OPTIMIZE_TRACE"))
             std::fprintf(stderr, "analysis: n %d nnz(A) %lld lnz %.3g flops %.3g ordering %d\n", int(A.rows()),
-              (long long)A.nonZeros(), solver.cholmod().lnz, solver.cholmod().fl, solver.cholmod().selected);
+              (long long)A.nonZeros(), solver->cholmod().lnz, solver->cholmod().fl, solver->cholmod().selected);
 #endif
         }
-        solver.factorize(A);
+        solver->factorize(A);
         ++report.factorizations;
-        factored = solver.info() == Eigen::Success;
+        factored = solver->info() == Eigen::Success;
         if (!factored)
           regularization *= 100;
       }
@@ -1054,7 +1150,7 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
         return Status::failure("map optimization: the Newton system could not be factored");
       if (!solved)
       {
-        step = solver.solve(-gradient);
+        step = solver->solve(-gradient);
         factoredOnce = true;
         lastConjugateGradients = 0;
       }

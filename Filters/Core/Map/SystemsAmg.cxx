@@ -7,12 +7,87 @@
 #include <HYPRE_utilities.h>
 #include <_hypre_utilities.h> // hypre_CTAlloc: the dof functions are freed by hypre
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <mutex>
+#include <vector>
 #endif
 
 namespace ht
 {
+#ifdef HT_HAVE_HYPRE
+namespace
+{
+// hypre takes the whole symmetric matrix in rows; the optimizer has its lower triangle by
+// columns. Row r is the entries (r, c < r), one in each earlier column that has row r,
+// then column r itself (the diagonal, with the shift, and below it). The rows go to hypre
+// a run of about chunkEntries entries at a time, so that no full copy is ever made (it
+// was 12 bytes a full entry beside hypre's own 12: 72 MB on armadillo at 95k vertices).
+bool assembleFullRows(const Eigen::SparseMatrix<double>& lower, double shift, int64_t chunkEntries, HypreSystem& system)
+{
+  static_assert(sizeof(HYPRE_Int) == sizeof(int), "hypre's HYPRE_Int must be an int");
+  const int n = int(lower.rows());
+  const int* outer = lower.outerIndexPtr();
+  const int* inner = lower.innerIndexPtr();
+  const double* values = lower.valuePtr();
+  std::vector<HYPRE_Int> rowSizes(size_t(n), 0);
+  for (int c = 0; c < n; ++c)
+  {
+    rowSizes[size_t(c)] += outer[c + 1] - outer[c];
+    for (int p = outer[c]; p < outer[c + 1]; ++p)
+      if (inner[p] != c)
+        ++rowSizes[size_t(inner[p])];
+  }
+  if (!system.create(HYPRE_Int(n), rowSizes.data()))
+    return false;
+  const int64_t fullEntries = 2 * int64_t(outer[n]) - n;
+  if (chunkEntries <= 0)
+    chunkEntries = std::max<int64_t>(int64_t(1) << 20, fullEntries / 16);
+  std::vector<HYPRE_BigInt> columns;
+  std::vector<double> entries;
+  std::vector<int64_t> cursor;
+  for (int first = 0; first < n;)
+  {
+    int last = first;
+    int64_t count = 0;
+    while (last < n && (last == first || count + rowSizes[size_t(last)] <= chunkEntries))
+      count += rowSizes[size_t(last++)];
+    columns.resize(size_t(count));
+    entries.resize(size_t(count));
+    cursor.assign(size_t(last - first), 0);
+    for (int r = first + 1; r < last; ++r)
+      cursor[size_t(r - first)] = cursor[size_t(r - first - 1)] + rowSizes[size_t(r - 1)];
+    // (r, c) for c < r: earlier columns' entries in rows first..last-1, by column.
+    for (int c = 0; c < last; ++c)
+    {
+      const int* end = inner + outer[c + 1];
+      for (const int* p = std::lower_bound(inner + outer[c], end, std::max(first, c + 1)); p != end && *p < last; ++p)
+      {
+        int64_t& at = cursor[size_t(*p - first)];
+        columns[size_t(at)] = HYPRE_BigInt(c);
+        entries[size_t(at)] = values[p - inner];
+        ++at;
+      }
+    }
+    // (r, c) for c >= r: column r.
+    for (int r = first; r < last; ++r)
+    {
+      int64_t& at = cursor[size_t(r - first)];
+      for (int p = outer[r]; p < outer[r + 1]; ++p, ++at)
+      {
+        columns[size_t(at)] = HYPRE_BigInt(inner[p]);
+        entries[size_t(at)] = values[p] + (inner[p] == r ? shift : 0.0);
+      }
+    }
+    system.setRows(HYPRE_Int(first), HYPRE_Int(last - first), rowSizes.data() + first, columns.data(), entries.data());
+    first = last;
+  }
+  return system.finish();
+}
+}
+#endif
+
 #ifdef HT_HAVE_HYPRE
 struct SystemsAmg::Impl
 {
@@ -60,7 +135,7 @@ int SystemsAmg::rows() const
 }
 
 Status SystemsAmg::setup(
-  const Eigen::SparseMatrix<double>& lower, double shift, const std::vector<int>& function)
+  const Eigen::SparseMatrix<double>& lower, double shift, const std::vector<int>& function, int64_t chunkEntries)
 {
   HypreRuntime& runtime = HypreRuntime::instance();
   if (!runtime.error().empty())
@@ -75,36 +150,17 @@ Status SystemsAmg::setup(
   if (!impl_)
     impl_ = std::make_unique<Impl>();
   Impl& h = *impl_;
-  // The last hierarchy goes first, and the full copy below before the new one is set up:
-  // at 300k vertices each is hundreds of MB.
+  // The last hierarchy and matrix go first, before the new ones are made: at 300k vertices
+  // each is hundreds of MB.
   h.release();
   static_assert(sizeof(HYPRE_Real) == sizeof(double), "hypre must use double precision");
   static_assert(sizeof(HYPRE_Int) == sizeof(int), "hypre's HYPRE_Int must be an int");
+  if (!lower.isCompressed())
+    return Status::failure("systems AMG: the matrix is not compressed");
+  if (!assembleFullRows(lower, shift, chunkEntries, h.system))
   {
-    // Full rows (hypre takes the whole symmetric matrix), the shift on the diagonal.
-    Eigen::SparseMatrix<double, Eigen::RowMajor, int> full = lower.selfadjointView<Eigen::Lower>();
-    if (shift != 0)
-      for (Eigen::Index i = 0; i < n; ++i)
-        full.coeffRef(i, i) += shift;
-    full.makeCompressed();
-    std::vector<HYPRE_Int> rowSizes(static_cast<size_t>(n));
-    for (Eigen::Index i = 0; i < n; ++i)
-      rowSizes[size_t(i)] = HYPRE_Int(full.outerIndexPtr()[i + 1] - full.outerIndexPtr()[i]);
-    // hypre's column indices are Eigen's where HYPRE_BigInt is an int (no copy).
-    std::vector<HYPRE_BigInt> columnCopy;
-    const HYPRE_BigInt* columns = nullptr;
-    if constexpr (sizeof(HYPRE_BigInt) == sizeof(int))
-      columns = reinterpret_cast<const HYPRE_BigInt*>(full.innerIndexPtr());
-    else
-    {
-      columnCopy.assign(full.innerIndexPtr(), full.innerIndexPtr() + full.nonZeros());
-      columns = columnCopy.data();
-    }
-    if (!h.system.assemble(HYPRE_Int(n), rowSizes.data(), columns, full.valuePtr()))
-    {
-      h.release();
-      return Status::failure("systems AMG: hypre could not assemble the system");
-    }
+    h.release();
+    return Status::failure("systems AMG: hypre could not assemble the system");
   }
   // Settings measured on armadillo's Newton systems (240,770 unknowns; docs/decisions.md
   // section 25, "Session 12"): HMIS coarsening, extended+i interpolation of at most 4
@@ -164,7 +220,7 @@ int SystemsAmg::rows() const
 {
   return 0;
 }
-Status SystemsAmg::setup(const Eigen::SparseMatrix<double>&, double, const std::vector<int>&)
+Status SystemsAmg::setup(const Eigen::SparseMatrix<double>&, double, const std::vector<int>&, int64_t)
 {
   return Status::failure("systems AMG: built without hypre");
 }

@@ -10,6 +10,7 @@
 
 #include <Eigen/Sparse>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,8 +30,11 @@ public:
 
   // A new hierarchy for lower + shift I (lower: the lower triangle of a symmetric positive
   // definite matrix, as the optimizer assembles it); function[i] in 0..2: the coordinate
-  // of unknown i. Replaces the last one; on failure none is ready.
-  Status setup(const Eigen::SparseMatrix<double>& lower, double shift, const std::vector<int>& function);
+  // of unknown i. Replaces the last one; on failure none is ready. The full rows go to
+  // hypre in runs of about chunkEntries entries (0: a sixteenth of the matrix, at least
+  // 2^20), so that no full copy of the matrix is made.
+  Status setup(const Eigen::SparseMatrix<double>& lower, double shift, const std::vector<int>& function,
+    int64_t chunkEntries = 0);
   bool ready() const;
   int rows() const;
 

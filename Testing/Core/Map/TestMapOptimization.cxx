@@ -649,6 +649,27 @@ TEST(SystemsAmg, PreconditionsCoupledCoordinateSystems)
   int laterIterations = 0;
   EXPECT_LT(solve(later, laterIterations), 1e-8);
   EXPECT_LT(laterIterations, 80);
+  // The rows handed to hypre in runs of a few thousand entries (some 40 runs, a row's lower
+  // entries from many earlier columns each): the same matrix, so the same V-cycle to the
+  // bit. A row that went to the wrong run or lost an entry changes it.
+  {
+    const Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(3 * n, 2.0, -1.0);
+    Eigen::VectorXd once, inRuns;
+    ASSERT_TRUE(amg.setup(lower, shift, function).ok);
+    amg.apply(r, once);
+    ht::SystemsAmg chunked;
+    ASSERT_TRUE(chunked.setup(lower, shift, function, 5000).ok);
+    chunked.apply(r, inRuns);
+    ASSERT_EQ(once.size(), inRuns.size());
+    EXPECT_TRUE((once.array() == inRuns.array()).all()) << "largest difference "
+                                                       << (once - inRuns).cwiseAbs().maxCoeff();
+    // And a matrix that differs in one entry gives another cycle: the comparison can fail.
+    Eigen::SparseMatrix<double> changed = lower;
+    changed.coeffRef(3 * n - 1, 3 * n - 4) += 0.5;
+    ASSERT_TRUE(chunked.setup(changed, shift, function, 5000).ok);
+    chunked.apply(r, inRuns);
+    EXPECT_FALSE((once.array() == inRuns.array()).all());
+  }
   // Mismatched sizes and coordinates are refused; the hierarchy is then not ready.
   EXPECT_FALSE(amg.setup(lower, shift, std::vector<int>(3)).ok);
   std::vector<int> bad = function;
