@@ -512,43 +512,40 @@ public:
     const int* outer = hessian_.outerIndexPtr();
     const int* offsets = &pairOffsets_[size_t(t) * 6];
     const int* v = terms_[size_t(t)].v;
-    int firstFree[4], lastFree[4];
+    // Per local coordinate: where its column starts, and its vertex's first and last free
+    // coordinate.
+    int start[12], firstFree[4], lastFree[4];
     for (int a = 0; a < 4; ++a)
     {
       firstFree[a] = lastFree[a] = -1;
       for (int k = 0; k < 3; ++k)
-        if (dofs[3 * a + k] >= 0)
+        if (const int d = dofs[3 * a + k]; d >= 0)
         {
           if (firstFree[a] < 0)
-            firstFree[a] = dofs[3 * a + k];
-          lastFree[a] = dofs[3 * a + k];
+            firstFree[a] = d;
+          lastFree[a] = d;
+          start[3 * a + k] = outer[d];
         }
     }
     int e = 0;
     for (int p = 0; p < 12; ++p)
+    {
+      const int a = p / 3, row = dofs[p];
       for (int q = 0; q <= p; ++q, ++e)
       {
-        out[e] = -1;
-        int a = p / 3, b = q / 3, row = dofs[p], column = dofs[q];
+        const int b = q / 3, column = dofs[q];
         if (row < 0 || column < 0)
-          continue;
-        if (a == b)
-        {
-          if (row < column)
-            std::swap(row, column);
-          out[e] = outer[column] + (row - column);
-          continue;
-        }
-        const int offset = offsets[kPairIndex[a][b]];
-        if (offset < 0)
-          continue;
-        if (v[a] < v[b]) // the row's vertex is the higher one
-        {
-          std::swap(row, column);
-          std::swap(a, b);
-        }
-        out[e] = outer[column] + (lastFree[b] - column + 1) + offset + (row - firstFree[a]);
+          out[e] = -1;
+        else if (a == b) // the vertex's own block: its columns hold its later coordinates first
+          out[e] = row >= column ? start[q] + (row - column) : start[p] + (column - row);
+        else if (const int offset = offsets[kPairIndex[a][b]]; offset < 0)
+          out[e] = -1;
+        else if (v[a] > v[b]) // row in the higher vertex a, column of the lower vertex b
+          out[e] = start[q] + (lastFree[b] - column + 1) + offset + (row - firstFree[a]);
+        else
+          out[e] = start[p] + (lastFree[a] - row + 1) + offset + (column - firstFree[b]);
       }
+    }
   }
 
   // The pattern of the free coordinates' Hessian (lower triangle) and, per term, where
@@ -660,14 +657,23 @@ public:
     // The local gradients and Hessians of a chunk of terms at a time (90 doubles a tet).
     constexpr int64_t chunk = 16384;
     std::vector<double> local;
+    std::vector<int> localPositions; // a chunk's tets' 78 positions, found in parallel
     for (int64_t start = 0; start < int64_t(terms_.size()); start += chunk)
     {
       const int64_t count = std::min<int64_t>(chunk, int64_t(terms_.size()) - start);
       local.assign(size_t(count) * 90, 0.0);
+      localPositions.resize(size_t(count) * 78);
       parallelFor(count, 1024, [&](int64_t begin, int64_t end) {
         for (int64_t c = begin; c < end; ++c)
         {
           const Term& term = terms_[size_t(start + c)];
+          {
+            int dofs[12];
+            for (int a = 0; a < 4; ++a)
+              for (int k = 0; k < 3; ++k)
+                dofs[3 * a + k] = dof_[size_t(3 * term.v[a] + k)];
+            tetPositions(start + c, dofs, &localPositions[size_t(c) * 78]);
+          }
           double* out = &local[size_t(c) * 90];
           const Eigen::Matrix3d J = jacobianOf(term, x);
           const Density f = density(J.squaredNorm(), J.determinant(), eps, options_.lambda, true);
@@ -703,10 +709,7 @@ public:
           for (int k = 0; k < 3; ++k)
             dofs[3 * a + k] = dof_[size_t(3 * term.v[a] + k)];
       };
-      const auto tetPositionsOf = [&](int64_t c, const int* dofs, int* positions) {
-        tetPositions(start + c, dofs, positions);
-      };
-      scatter(count, 90, 12, tetDofs, tetPositionsOf, 78, local.data(), gradient);
+      scatter(count, 90, 12, tetDofs, localPositions.data(), 78, local.data(), gradient);
     }
     for (int64_t start = 0; start < int64_t(triangles_.size()); start += chunk)
     {
@@ -751,25 +754,22 @@ public:
           for (int k = 0; k < 2; ++k)
             dofs[2 * a + k] = dof_[size_t(3 * term.v[a] + term.axes[k])];
       };
-      const auto trianglePositionsOf = [&](int64_t c, const int*, int* positions) {
-        std::copy_n(&trianglePositions_[size_t(start + c) * 21], 21, positions);
-      };
-      scatter(count, 27, 6, triangleDofs, trianglePositionsOf, 21, local.data(), gradient);
+      scatter(count, 27, 6, triangleDofs, &trianglePositions_[size_t(start) * 21], 21, local.data(), gradient);
     }
   }
 
   // Adds count terms' local gradients and Hessians into the gradient and hessian_, in term
   // order: term c has `stride` doubles at local + c * stride, its gradientSize gradient
   // entries on the free coordinates dofsOf(c, out) gives (-1: fixed), then the lower
-  // triangle of its Hessian, whose `entries` positions in hessian_'s values
-  // positionsOf(c, dofs, out) gives (-1: not in it). (Split between threads by ranges of
-  // the targets it was no faster on armadillo: 0.72-0.91 s an assembly against 0.76-0.79.)
-  template <class DofsOf, class PositionsOf>
-  void scatter(int64_t count, int stride, int gradientSize, const DofsOf& dofsOf, const PositionsOf& positionsOf,
-    int entries, const double* local, Eigen::VectorXd& gradient)
+  // triangle of its Hessian, whose `entries` positions in hessian_'s values are at
+  // positions + c * entries (-1: not in it). (Split between threads by ranges of the
+  // targets it was no faster on armadillo: 0.72-0.91 s an assembly against 0.76-0.79.)
+  template <class DofsOf>
+  void scatter(int64_t count, int stride, int gradientSize, const DofsOf& dofsOf, const int* positions, int entries,
+    const double* local, Eigen::VectorXd& gradient)
   {
     double* values = hessian_.valuePtr();
-    int dofs[12], pos[78];
+    int dofs[12];
     for (int64_t c = 0; c < count; ++c)
     {
       const double* out = local + c * stride;
@@ -777,7 +777,7 @@ public:
       for (int p = 0; p < gradientSize; ++p)
         if (dofs[p] >= 0)
           gradient[dofs[p]] += out[p];
-      positionsOf(c, dofs, pos);
+      const int* pos = positions + c * entries;
       for (int e = 0; e < entries; ++e)
         if (pos[e] >= 0)
           values[pos[e]] += out[gradientSize + e];
