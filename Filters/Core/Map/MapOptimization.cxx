@@ -1056,10 +1056,16 @@ Status optimizeMap(const TetMesh& mesh, const std::vector<unsigned char>& masks,
 #ifdef HT_HAVE_CHOLMOD
         // The symbolic factorization predicts the factor's flops (it is needed for a
         // factorization anyway): AMG where one would cost more than amgMinFactorFlops.
-        // The pattern alone (the shift's diagonal is in it): no copy of the matrix.
+        // The pattern alone (the shift's diagonal is in it): no copy of the matrix. Quiet:
+        // past about 1M vertices the factor would have more entries than CHOLMOD's int
+        // indices hold, and CHOLMOD says "problem too large" on stderr; its flops are
+        // counted all the same, and AMG is the answer then.
+        const int print = solver->cholmod().print;
+        solver->cholmod().print = 0;
         solver->analyzePattern(H);
+        solver->cholmod().print = print;
         analyzed = true;
-        useAmg = solver->cholmod().fl > options.amgMinFactorFlops;
+        useAmg = solver->info() != Eigen::Success || solver->cholmod().fl > options.amgMinFactorFlops;
         if (std::getenv("HT_OPTIMIZE_TRACE"))
           std::fprintf(stderr, "analysis: n %d nnz(A) %lld lnz %.3g flops %.3g ordering %d: %s\n", int(H.rows()),
             (long long)H.nonZeros(), solver->cholmod().lnz, solver->cholmod().fl, solver->cholmod().selected,
