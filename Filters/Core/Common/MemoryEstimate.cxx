@@ -26,11 +26,11 @@ constexpr double kBytesPerVertex = 2700;
 constexpr double kOptimizedExponent = 1.39;
 constexpr double kOptimizedFactor = 561.0;
 // The optimized map with the AMG hierarchy: the fixed part plus a part per vertex through
-// armadillo's peak at 298,842 vertices (3,075 MB, GNU time's maximum resident set size);
-// at 95,203 vertices it predicts 1,034 MB for the 883-892 measured, on the safe side
-// (section 25, "Session 12"). About 1.7 kB per tet: the Hessian's pattern and its scatter
-// map, hypre's copy of the matrix and its hierarchy.
-constexpr double kAmgBytesPerVertex = 10030;
+// armadillo's peak at 1M vertices in its first Newton step (7.10 GB resident; the whole
+// run's peak at 298,842 vertices rose 0.8 % from the 4th step to its end), with 1 % more.
+// At 298,842 vertices it predicts 2,199 MB for the 1,998 measured, at 95,203 753 MB for
+// 592: on the safe side (section 25, "Session 14"; session 12's code took 10 kB a vertex).
+constexpr double kAmgBytesPerVertex = 7100;
 
 MapKind solverOf(double vertices, MapKind map)
 {

@@ -654,8 +654,9 @@ public:
   {
     gradient.setZero(freeCount_);
     std::fill(hessian_.valuePtr(), hessian_.valuePtr() + hessian_.nonZeros(), 0.0);
-    // The local gradients and Hessians of a chunk of terms at a time (90 doubles a tet).
-    constexpr int64_t chunk = 16384;
+    // The local gradients and Hessians of a chunk of terms at a time (90 doubles a tet;
+    // 16,384 tets a chunk made armadillo's assembly at 150k slower, 4.6 s against 2.6 s).
+    constexpr int64_t chunk = 65536;
     std::vector<double> local;
     std::vector<int> localPositions; // a chunk's tets' 78 positions, found in parallel
     for (int64_t start = 0; start < int64_t(terms_.size()); start += chunk)

@@ -101,11 +101,15 @@ TEST(MemoryEstimate, TheOptimizedMapNeedsMoreAndGrowsFaster)
   // The measured points it was fitted on (docs/decisions.md, sections 26 and 25), within 10 %.
   EXPECT_NEAR(ht::estimatedPeakBytes(12627, MapKind::OptimizedDirect) / 360e6, 1.0, 0.1);
   EXPECT_NEAR(ht::estimatedPeakBytes(49189, MapKind::OptimizedDirect) / 1954e6, 1.0, 0.1);
-  // The AMG line through armadillo's peak at 298,842 vertices; at 95,203 (883-892 MB
-  // measured) it errs on the safe side, by less than a fifth.
-  EXPECT_NEAR(ht::estimatedPeakBytes(298842, MapKind::OptimizedAmg) / 3075e6, 1.0, 0.02);
-  EXPECT_GT(ht::estimatedPeakBytes(95203, MapKind::OptimizedAmg), 892e6);
-  EXPECT_LT(ht::estimatedPeakBytes(95203, MapKind::OptimizedAmg), 1.2 * 883e6);
+  // The AMG line through armadillo's peak at 1M vertices (7.10 GB in the first Newton
+  // step); at 298,842 (1,998 MB, the whole run) and 95,203 (592 MB) it errs on the safe
+  // side, by at most 30 %.
+  EXPECT_GT(ht::estimatedPeakBytes(1e6, MapKind::OptimizedAmg), 7.10e9);
+  EXPECT_LT(ht::estimatedPeakBytes(1e6, MapKind::OptimizedAmg), 1.05 * 7.10e9);
+  EXPECT_GT(ht::estimatedPeakBytes(298842, MapKind::OptimizedAmg), 1998e6);
+  EXPECT_LT(ht::estimatedPeakBytes(298842, MapKind::OptimizedAmg), 1.15 * 1998e6);
+  EXPECT_GT(ht::estimatedPeakBytes(95203, MapKind::OptimizedAmg), 592e6);
+  EXPECT_LT(ht::estimatedPeakBytes(95203, MapKind::OptimizedAmg), 1.3 * 592e6);
 }
 
 namespace
