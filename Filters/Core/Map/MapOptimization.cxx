@@ -548,8 +548,8 @@ public:
     }
   }
 
-  // The pattern of the free coordinates' Hessian (lower triangle) and, per term, where
-  // each of its 78 lower entries goes (-1: a fixed coordinate).
+  // The pattern of the free coordinates' Hessian (lower triangle) and, per tet, its vertex
+  // pairs' offsets (tetPositions), per boundary triangle its 21 entries' positions.
   // The positions in hessian_'s value array of the lower triangle of a term's local
   // matrix (size dofs, local[p] < 0 for a fixed coordinate), row by row: out[e] for
   // e = p (p + 1) / 2 + q, q <= p; -1 where a coordinate is fixed or the pattern has no
